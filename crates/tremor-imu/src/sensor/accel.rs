@@ -372,7 +372,9 @@ impl AccelerometerArray {
             let r = self.bank.row(c);
             r[0] * fi.x + r[1] * fi.y + r[2] * fi.z
         });
-        Readings::from(self.bank.process_all(&x))
+        let mut out = Readings::zeros();
+        self.bank.process_into(&x, &mut out.data.0[0]);
+        out
     }
 
     /// Back to the state right after `new()`.
@@ -424,6 +426,14 @@ impl AccelerometerArray {
 
     pub fn seed(&self) -> u64 {
         self.bank.seed()
+    }
+
+    /// Whether each sample depends on that sample's input and fresh random draws only: no
+    /// effect in force carries state to the next sample (bias instability, bias random walk,
+    /// anti-alias filter). The samples of such an array are then independent given their
+    /// inputs, and consecutive samples of one array serve as independent trials.
+    pub fn is_memoryless(&self) -> bool {
+        self.bank.is_memoryless()
     }
 
     /// Samples taken since `new()` / `reset()`.

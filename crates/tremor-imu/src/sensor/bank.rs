@@ -70,6 +70,9 @@ struct Consts<const N: usize> {
     range: f64,
     q_on: bool,
     q: Quantiser,
+    /// White noise is the only effect in force after the constant bias (the paper's
+    /// preset): `process_into` takes a loop of its own.
+    white_only: bool,
 }
 
 /// Plain-data state of a bank (what `state()` exports).
@@ -152,6 +155,7 @@ impl<const N: usize> Bank<N> {
                 min_counts: 0.0,
                 max_counts: 0.0,
             }),
+            white_only: r.noise_density > 0.0 && !(gm_on || lp_on || r.rw_k > 0.0 || r.range > 0.0 || r.quant.is_some()),
         };
         // Streams of the effects in force (exactly the ones `process` and the Gauss-Markov
         // start below draw from); the others are never read, so leaving them out changes no
@@ -189,9 +193,13 @@ impl<const N: usize> Bank<N> {
     }
 
     /// The rest of the chain for every channel, given the projected true inputs `x[c]`
-    /// (row . input), then the advance to the next sample.
+    /// (row . input), written to `out`, then the advance to the next sample.
+    ///
+    /// `out` is the caller's result in place: building an array here and returning it made
+    /// the caller reload it with wider loads than the stores that wrote it, a store-to-load
+    /// forwarding stall (the paper preset's sample took 45 ns with it, 38 ns without).
     #[inline(always)]
-    pub fn process_all(&mut self, x: &[f64; N]) -> [f64; N] {
+    pub fn process_into(&mut self, x: &[f64; N], out: &mut [f64; N]) {
         // The stream references are taken once per sample, not once per channel. A stream
         // is there exactly when its effect is in force (`new`).
         let [white, gm_s, rw_s, aa_s] = &mut self.rng;
@@ -203,7 +211,16 @@ impl<const N: usize> Bank<N> {
         );
         let k = &self.k;
         let first = self.sample_index == 0;
-        let mut out = [0.0; N];
+        if k.white_only {
+            // The chain below with every other effect off, in the same order of operations.
+            if let Some(s) = white {
+                for (c, o) in out.iter_mut().enumerate() {
+                    *o = (x[c] + k.bias[c]) + k.wn_std * normal(&mut s[c]);
+                }
+            }
+            self.sample_index = self.sample_index.saturating_add(1);
+            return;
+        }
         for c in 0..N {
             let mut x = x[c] + k.bias[c];
             if let Some(s) = gm_s.as_deref_mut() {
@@ -246,7 +263,12 @@ impl<const N: usize> Bank<N> {
             out[c] = x;
         }
         self.sample_index = self.sample_index.saturating_add(1);
-        out
+    }
+
+    /// No effect in force carries state from one sample to the next (Gauss-Markov bias,
+    /// random walk, anti-alias filter).
+    pub fn is_memoryless(&self) -> bool {
+        !(self.k.gm_on || self.k.rw_on || self.k.lp_on)
     }
 
     #[inline(always)]

@@ -241,7 +241,9 @@ impl GyroTriad {
             let r = self.bank.row(a);
             r[0] * omega_b.x + r[1] * omega_b.y + r[2] * omega_b.z
         });
-        Vector3::from(self.bank.process_all(&x))
+        let mut out = Vector3::zeros();
+        self.bank.process_into(&x, &mut out.data.0[0]);
+        out
     }
 
     /// Back to the state right after `new()`.

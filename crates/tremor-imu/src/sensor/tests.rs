@@ -201,6 +201,33 @@ fn switching_one_effect_off_leaves_the_others_random_numbers() {
 }
 
 #[test]
+fn white_noise_only_path_is_the_general_chain() {
+    // The paper preset takes the white-noise-only loop; a saturation limit far beyond any
+    // reading puts the same preset through the general chain without changing a value.
+    let paper = AccelParams::adxl202e_paper();
+    let wide = AccelParams { range_mps2: 1.0e6, ..paper };
+    let mut a = accel(paper, 8);
+    let mut b = accel(wide, 8);
+    let (ra, rb) = (run(&mut a, 300), run(&mut b, 300));
+    assert_eq!(bits(&ra), bits(&rb));
+    assert!(ra[5] != ra[6], "noisy");
+}
+
+#[test]
+fn memoryless_means_no_state_carried_between_samples() {
+    assert!(accel(AccelParams::adxl202e_paper(), 1).is_memoryless());
+    assert!(accel(AccelParams::ideal(), 1).is_memoryless());
+    assert!(!accel(AccelParams::adxl202e_datasheet(), 1).is_memoryless());
+    for p in [
+        AccelParams { bias_instability_mps2: 0.01, bias_correlation_time_s: 1.0, ..AccelParams::adxl202e_paper() },
+        AccelParams { bias_random_walk_mps2_per_rts: 0.01, ..AccelParams::adxl202e_paper() },
+        AccelParams { antialias_cutoff_hz: 100.0, ..AccelParams::adxl202e_paper() },
+    ] {
+        assert!(!accel(p, 1).is_memoryless(), "{p:?}");
+    }
+}
+
+#[test]
 fn state_round_trip_continues_bit_identically() {
     let mut a = accel(everything(), 21);
     let _ = run(&mut a, 300);
