@@ -3,6 +3,9 @@
 //! Ids (`target/criterion/core/<id>`, summarised by `cargo xtask bench`):
 //! - `estimator_6a_step`, `estimator_6a_compensated_step`: one sample of the 6A estimator
 //!   (printed eqs. 3-4, centripetal-compensated) on readings of a moving state;
+//! - `estimator_6a_x4_step`: four lanes of the 6A estimator (`AllAccelerometerEstimator<F64x4>`,
+//!   `step_simd`, as the Monte Carlo runs it); `Elements(4)`, so the summary gives the time
+//!   per lane-step;
 //! - `estimator_3g3a_step`: the conventional 3G-3A estimator, for comparison;
 //! - `sensor_paper_step`: the six accelerometer channels, paper preset (white noise only);
 //! - `sensor_all_effects_step`: the six channels with every effect of the signal chain in
@@ -11,13 +14,14 @@
 //! - `sample_sensor_and_estimator_{paper,all_effects}`: one internal sample of the TremorImu
 //!   model done natively: true specific forces, six channels, 6A estimator step.
 
-use criterion::{Criterion, criterion_group, criterion_main};
+use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use nalgebra::{UnitQuaternion, Vector3};
 use std::hint::black_box;
 use std::time::Duration;
 use tremor_imu::Geometry;
 use tremor_imu::estimator::{AllAccelerometerEstimator, ConventionalConfig, ConventionalEstimator, EstimatorConfig, OmegaVariant};
 use tremor_imu::kinematics::{BodyState, ideal_readings, specific_forces};
+use tremor_imu::lanes::{F64x4, pack_readings};
 use tremor_imu::sensor::{AccelParams, AccelerometerArray, Effects, GyroParams, GyroTriad};
 
 fn moving_state() -> BodyState {
@@ -49,6 +53,11 @@ fn estimators(c: &mut Criterion) {
         let mut est = AllAccelerometerEstimator::new(cfg).unwrap();
         g.bench_function(name, |b| b.iter(|| black_box(est.step(black_box(&r)).tip_displacement_w_m)));
     }
+    let mut x4 = AllAccelerometerEstimator::<F64x4>::new_lanes(EstimatorConfig::paper_default()).unwrap();
+    let r4 = pack_readings(&[r; 4]);
+    g.throughput(Throughput::Elements(4));
+    g.bench_function("estimator_6a_x4_step", |b| b.iter(|| black_box(x4.step_simd(black_box(&r4)).tip_displacement_w_m)));
+    g.throughput(Throughput::Elements(1));
     let mut conv = ConventionalEstimator::new(ConventionalConfig::paper_default()).unwrap();
     let st = moving_state();
     let (w, f) = (st.angular_velocity_b_radps, st.specific_force_b(&Vector3::zeros()));

@@ -13,6 +13,7 @@ use crate::estimator::{
 use crate::geometry::{AXIS_PAIRS, Channel, Geometry};
 use crate::kinematics::{BodyState, ideal_readings};
 use crate::Readings;
+use crate::lanes::{F64x4, LANES, lane3};
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
 use serde::{Deserialize, Serialize};
 
@@ -129,6 +130,27 @@ pub fn increment_6a_reusing(est: &mut AllAccelerometerEstimator, r_t: &Readings,
     let a = *est.step(r_t);
     let b = *est.step(r_t1);
     Increment::between(&a, &b)
+}
+
+/// [`increment_6a_reusing`] on the four lanes of `est`: element `l` of the result is
+/// `increment_6a_reusing` of lane `l`'s readings, bit for bit ([`crate::lanes`]). The steps
+/// go through [`AllAccelerometerEstimator::step_simd`].
+pub fn increments_6a_lanes(
+    est: &mut AllAccelerometerEstimator<F64x4>,
+    r_t: &SVector<F64x4, 6>,
+    r_t1: &SVector<F64x4, 6>,
+) -> [Increment; LANES] {
+    est.reset();
+    let a = *est.step_simd(r_t);
+    let b = est.step_simd(r_t1);
+    let angle = b.angular_displacement_b_rad - a.angular_displacement_b_rad;
+    let origin = b.origin_displacement_w_m - a.origin_displacement_w_m;
+    let tip = b.tip_displacement_w_m - a.tip_displacement_w_m;
+    std::array::from_fn(|l| Increment {
+        angle_b_rad: lane3(&angle, l),
+        origin_displacement_w_m: lane3(&origin, l),
+        tip_displacement_w_m: lane3(&tip, l),
+    })
 }
 
 /// The 3G-3A one-sample increment from the known state of `config.initial`: gyro rates and
@@ -266,6 +288,30 @@ mod tests {
     use super::*;
     use crate::geometry::{PAPER_D1_M, PAPER_D2_M, PAPER_D3_M, PaperClosure};
     use nalgebra::UnitQuaternion;
+
+    #[test]
+    fn lane_increments_are_the_scalar_increments() {
+        use crate::lanes::pack_readings;
+        use crate::sensor::{AccelParams, AccelerometerArray};
+        let rest = BodyState::at_rest(UnitQuaternion::identity());
+        let cfg = known_state(&EstimatorConfig::paper_default(), &rest);
+        let f = crate::kinematics::specific_forces(&cfg.geometry, &rest);
+        let mut arrays: [AccelerometerArray; LANES] =
+            std::array::from_fn(|l| AccelerometerArray::new(AccelParams::adxl202e_paper(), cfg.sample_period_s, l as u64).unwrap());
+        let mut lanes = AllAccelerometerEstimator::<F64x4>::new_lanes(cfg).unwrap();
+        let mut one = AllAccelerometerEstimator::new(cfg).unwrap();
+        let bits = |i: &Increment| i.to_vector().map(f64::to_bits);
+        for _ in 0..50 {
+            let r0: [Readings; LANES] = std::array::from_fn(|l| arrays[l].sample(&f));
+            let r1: [Readings; LANES] = std::array::from_fn(|l| arrays[l].sample(&f));
+            let got = increments_6a_lanes(&mut lanes, &pack_readings(&r0), &pack_readings(&r1));
+            for l in 0..LANES {
+                let want = increment_6a_reusing(&mut one, &r0[l], &r1[l]);
+                assert_eq!(bits(&got[l]), bits(&want), "lane {l}");
+                assert_ne!(want.tip_displacement_w_m, Vector3::zeros());
+            }
+        }
+    }
 
     #[test]
     fn printed_closed_forms() {

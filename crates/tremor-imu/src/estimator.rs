@@ -11,8 +11,9 @@
 
 use crate::filter::{BandPass, BandPassState};
 use crate::geometry::{AXIS_PAIRS, Channel, Geometry};
-use crate::{G0, Readings, gravity_w};
-use nalgebra::{UnitQuaternion, Vector3};
+use crate::lanes::{F64x4, Lane, splat_quaternion, splat3};
+use crate::{G0, gravity_w};
+use nalgebra::{Matrix3, SVector, UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
 use std::fmt;
 
@@ -135,44 +136,45 @@ impl fmt::Display for EstimatorError {
 
 impl std::error::Error for EstimatorError {}
 
-/// The estimates after one sample.
+/// The estimates after one sample (of every lane, for a lane type other than `f64`).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub struct Estimate {
+#[serde(bound(serialize = "T: Serialize", deserialize = "T: Deserialize<'de>"))]
+pub struct Estimate<T: Lane = f64> {
     /// `Omega` of eq. (4), in {B}, rad/s.
-    pub angular_velocity_b_radps: Vector3<f64>,
+    pub angular_velocity_b_radps: Vector3<T>,
     /// `alpha` from eq. (2): `P_D^-1` times the differential accelerations, in {B}, rad/s^2.
-    pub angular_acceleration_b_radps2: Vector3<f64>,
+    pub angular_acceleration_b_radps2: Vector3<T>,
     /// `Theta` of eq. (5), the integral of the body rate, rad.
-    pub angular_displacement_b_rad: Vector3<f64>,
+    pub angular_displacement_b_rad: Vector3<T>,
     /// `q_WB` of eqs. (6)-(7).
-    pub attitude_wb: UnitQuaternion<f64>,
+    pub attitude_wb: UnitQuaternion<T>,
     /// Specific force at the origin of {B}, fused per axis (eq. 14), in {B}, m/s^2.
-    pub origin_specific_force_b_mps2: Vector3<f64>,
+    pub origin_specific_force_b_mps2: Vector3<T>,
     /// `A_E` of eq. (10) at the origin of {B}: acceleration with gravity removed, in {W}, m/s^2.
-    pub origin_acceleration_w_mps2: Vector3<f64>,
+    pub origin_acceleration_w_mps2: Vector3<T>,
     /// `U_E` of eq. (11), velocity of the origin of {B} in {W}, m/s.
-    pub origin_velocity_w_mps: Vector3<f64>,
+    pub origin_velocity_w_mps: Vector3<T>,
     /// Displacement of the origin of {B} since t = 0, in {W}, m (integral of `U_E`).
-    pub origin_displacement_w_m: Vector3<f64>,
+    pub origin_displacement_w_m: Vector3<T>,
     /// `U_tip` of eq. (15), in {W}, m/s.
-    pub tip_velocity_w_mps: Vector3<f64>,
+    pub tip_velocity_w_mps: Vector3<T>,
     /// `P_tip` of eq. (16) less its initial value: tip displacement since t = 0, in {W}, m.
-    pub tip_displacement_w_m: Vector3<f64>,
+    pub tip_displacement_w_m: Vector3<T>,
     /// Tip displacement in the tremor band (section II), in {W}, m.
-    pub tremor_tip_displacement_w_m: Vector3<f64>,
+    pub tremor_tip_displacement_w_m: Vector3<T>,
 }
 
-impl Estimate {
+impl<T: Lane> Estimate<T> {
     fn initial(init: &InitialConditions) -> Self {
         let z = Vector3::zeros();
         Estimate {
-            angular_velocity_b_radps: init.angular_velocity_b_radps,
+            angular_velocity_b_radps: splat3(&init.angular_velocity_b_radps),
             angular_acceleration_b_radps2: z,
             angular_displacement_b_rad: z,
-            attitude_wb: init.attitude_wb,
-            origin_specific_force_b_mps2: init.attitude_wb.inverse_transform_vector(&Vector3::new(0.0, 0.0, G0)),
+            attitude_wb: splat_quaternion(&init.attitude_wb),
+            origin_specific_force_b_mps2: splat3(&init.attitude_wb.inverse_transform_vector(&Vector3::new(0.0, 0.0, G0))),
             origin_acceleration_w_mps2: z,
-            origin_velocity_w_mps: init.velocity_w_mps,
+            origin_velocity_w_mps: splat3(&init.velocity_w_mps),
             origin_displacement_w_m: z,
             tip_velocity_w_mps: z,
             tip_displacement_w_m: z,
@@ -183,76 +185,82 @@ impl Estimate {
 
 /// What one sample contributes to the shared back half: body rate, specific force at the
 /// origin of {B} and the angular acceleration behind it.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-struct Sample {
-    omega_b: Vector3<f64>,
-    alpha_b: Vector3<f64>,
-    specific_force_b: Vector3<f64>,
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Sample<T: Lane> {
+    omega_b: Vector3<T>,
+    alpha_b: Vector3<T>,
+    specific_force_b: Vector3<T>,
 }
 
 /// The back half of section III, shared by both estimators: eqs. (5)-(16) and the tremor band.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub struct Navigator {
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Navigator<T: Lane = f64> {
     t_s: f64,
-    tip_b: Vector3<f64>,
+    tip_b: Vector3<T>,
     band: BandPass,
-    state: NavigatorState,
+    state: NavigatorState<T>,
 }
 
 /// Plain-data state of a [`Navigator`].
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub struct NavigatorState {
+#[serde(bound(serialize = "T: Serialize", deserialize = "T: Deserialize<'de>"))]
+pub struct NavigatorState<T: Lane = f64> {
     /// Samples processed so far.
     pub samples: u64,
     /// The latest estimate.
-    pub estimate: Estimate,
-    band: [BandPassState; 3],
+    pub estimate: Estimate<T>,
+    band: [BandPassState<T>; 3],
 }
 
-impl Navigator {
+impl<T: Lane> NavigatorState<T> {
+    fn initial(init: &InitialConditions) -> Self {
+        NavigatorState {
+            samples: 0,
+            estimate: Estimate::initial(init),
+            band: [[[T::splat(0.0); 2]; 3]; 3],
+        }
+    }
+}
+
+impl<T: Lane> Navigator<T> {
     fn new(t_s: f64, tip_b: Vector3<f64>, band: &BandPassConfig, init: &InitialConditions) -> Self {
         Navigator {
             t_s,
-            tip_b,
+            tip_b: splat3(&tip_b),
             band: BandPass::new(band, t_s),
-            state: NavigatorState {
-                samples: 0,
-                estimate: Estimate::initial(init),
-                band: Default::default(),
-            },
+            state: NavigatorState::initial(init),
         }
     }
 
     /// Back to the state `new` builds with `init`. The band-pass design and the tip depend on
     /// the configuration only and are kept.
     fn restart(&mut self, init: &InitialConditions) {
-        self.state = NavigatorState {
-            samples: 0,
-            estimate: Estimate::initial(init),
-            band: Default::default(),
-        };
+        self.state = NavigatorState::initial(init);
     }
 
     /// Advance by one sample. On the first sample only the rate-derived outputs are set.
-    fn advance(&mut self, s: &Sample) {
-        let t = self.t_s;
+    #[inline(always)]
+    fn advance(&mut self, s: &Sample<T>) {
+        let c = |v: f64| T::splat(v);
+        let t = c(self.t_s);
+        let half_t = c(0.5) * t;
         let first = self.state.samples == 0;
         let e = &mut self.state.estimate;
         let omega_prev = e.angular_velocity_b_radps;
         if !first {
             // Eq. (5), trapezoidal.
-            e.angular_displacement_b_rad += 0.5 * t * (omega_prev + s.omega_b);
+            e.angular_displacement_b_rad += (omega_prev + s.omega_b) * half_t;
             // Eqs. (6)-(8) integrated exactly over the sample (review note 3): the rotation
             // vector of a rate varying linearly from omega_prev to omega, to third order in T,
             // including the two-sample coning term (T^2 / 12) omega_prev x omega.
-            let phi = 0.5 * t * (omega_prev + s.omega_b) + (t * t / 12.0) * omega_prev.cross(&s.omega_b);
+            let phi = (omega_prev + s.omega_b) * half_t + omega_prev.cross(&s.omega_b) * (t * t / c(12.0));
             e.attitude_wb *= UnitQuaternion::from_scaled_axis(phi);
         }
         e.angular_velocity_b_radps = s.omega_b;
         e.angular_acceleration_b_radps2 = s.alpha_b;
         e.origin_specific_force_b_mps2 = s.specific_force_b;
         // Eq. (10) with the physical sign (review note 4): a = R f + g_W, zero at rest.
-        let a_w = e.attitude_wb * s.specific_force_b + gravity_w();
+        let a_w = e.attitude_wb * s.specific_force_b + splat3::<T>(&gravity_w());
         // Eqs. (12), (13): tip lever arm and angular velocity in {W}.
         let omega_w = e.attitude_wb * s.omega_b;
         let lever_w = e.attitude_wb * self.tip_b;
@@ -262,13 +270,13 @@ impl Navigator {
         } else {
             // Eq. (11), trapezoidal.
             let u_prev = e.origin_velocity_w_mps;
-            e.origin_velocity_w_mps += 0.5 * t * (e.origin_acceleration_w_mps2 + a_w);
+            e.origin_velocity_w_mps += (e.origin_acceleration_w_mps2 + a_w) * half_t;
             e.origin_acceleration_w_mps2 = a_w;
-            e.origin_displacement_w_m += 0.5 * t * (u_prev + e.origin_velocity_w_mps);
+            e.origin_displacement_w_m += (u_prev + e.origin_velocity_w_mps) * half_t;
             // Eq. (15), then eq. (16), trapezoidal.
             let tip_prev = e.tip_velocity_w_mps;
             e.tip_velocity_w_mps = e.origin_velocity_w_mps + omega_w.cross(&lever_w);
-            e.tip_displacement_w_m += 0.5 * t * (tip_prev + e.tip_velocity_w_mps);
+            e.tip_displacement_w_m += (tip_prev + e.tip_velocity_w_mps) * half_t;
         }
         for k in 0..3 {
             e.tremor_tip_displacement_w_m[k] = self.band.run(&mut self.state.band[k], e.tip_displacement_w_m[k]);
@@ -279,7 +287,7 @@ impl Navigator {
 
 /// Differential accelerations of eqs. (2a-c): `[a3x - a1x, a3y - a2y, a2z - a1z]`, m/s^2.
 #[inline]
-pub fn differential_accelerations(r: &Readings) -> Vector3<f64> {
+pub fn differential_accelerations<T: Lane>(r: &SVector<T, 6>) -> Vector3<T> {
     let ch = |c: Channel| r[c.index()];
     Vector3::new(
         ch(Channel::A3x) - ch(Channel::A1x),
@@ -324,20 +332,36 @@ pub struct EstimatorState {
     pub previous_integrand_mps2: Vector3<f64>,
 }
 
+/// The geometry the 6A step reads, in the lane type: `P_D^-1` (eq. 4), the sensor positions
+/// (eq. 1b) and the pair baselines `P_ij` (eq. 2).
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct StepGeometry<T: Lane> {
+    p_d_inv: Matrix3<T>,
+    positions: [Vector3<T>; 3],
+    pairs: [Vector3<T>; 3],
+}
+
 /// The paper's all-accelerometer (6A) estimator, eqs. (2)-(16).
+///
+/// `AllAccelerometerEstimator` (lane type `f64`) runs one estimate;
+/// `AllAccelerometerEstimator<F64x4>` runs four independent ones in lock-step, lane by lane
+/// bit-identical to `f64` ([`crate::lanes`]), which is how the Monte Carlo of the
+/// verification runs its trials.
 #[derive(Clone, Debug)]
-pub struct AllAccelerometerEstimator {
+pub struct AllAccelerometerEstimator<T: Lane = f64> {
     config: EstimatorConfig,
     /// Fusion weight of the first and second sensor of each axis pair (eq. 14).
     weights: [[f64; 2]; 3],
-    nav: Navigator,
-    u_d: Vector3<f64>,
-    prev_integrand: Vector3<f64>,
+    geo: StepGeometry<T>,
+    nav: Navigator<T>,
+    u_d: Vector3<T>,
+    prev_integrand: Vector3<T>,
 }
 
-impl AllAccelerometerEstimator {
-    /// Build from a validated configuration.
-    pub fn new(config: EstimatorConfig) -> Result<Self, EstimatorError> {
+impl<T: Lane> AllAccelerometerEstimator<T> {
+    /// [`AllAccelerometerEstimator::new`] for any lane type: every lane starts from
+    /// `config.initial`.
+    pub fn new_lanes(config: EstimatorConfig) -> Result<Self, EstimatorError> {
         config.validate()?;
         let v = config.channel_noise_variance_mps2_sq;
         let weights = std::array::from_fn(|d| {
@@ -347,16 +371,20 @@ impl AllAccelerometerEstimator {
             // Eq. (14): Sigma_Ajid = s_i^2 / (s_i^2 + s_j^2) weights sensor j.
             if vi + vj > 0.0 { [vj / (vi + vj), vi / (vi + vj)] } else { [0.5, 0.5] }
         });
+        let g = &config.geometry;
         Ok(AllAccelerometerEstimator {
             config,
             weights,
-            nav: Navigator::new(
-                config.sample_period_s,
-                config.geometry.tip(),
-                &config.band_pass,
-                &config.initial,
-            ),
-            u_d: config.geometry.p_d() * config.initial.angular_velocity_b_radps,
+            geo: StepGeometry {
+                p_d_inv: g.p_d_inv().map(T::splat),
+                positions: std::array::from_fn(|s| splat3(&g.position(s))),
+                pairs: std::array::from_fn(|d| {
+                    let (i, j) = AXIS_PAIRS[d];
+                    splat3(&g.p_ij(i, j))
+                }),
+            },
+            nav: Navigator::new(config.sample_period_s, g.tip(), &config.band_pass, &config.initial),
+            u_d: splat3(&(g.p_d() * config.initial.angular_velocity_b_radps)),
             prev_integrand: Vector3::zeros(),
         })
     }
@@ -376,18 +404,120 @@ impl AllAccelerometerEstimator {
     pub fn reset(&mut self) {
         let c = &self.config;
         self.nav.restart(&c.initial);
-        self.u_d = c.geometry.p_d() * c.initial.angular_velocity_b_radps;
+        self.u_d = splat3(&(c.geometry.p_d() * c.initial.angular_velocity_b_radps));
         self.prev_integrand = Vector3::zeros();
     }
 
     /// The latest estimate.
-    pub fn estimate(&self) -> &Estimate {
+    pub fn estimate(&self) -> &Estimate<T> {
         &self.nav.state.estimate
     }
 
     /// Samples processed since construction or reset.
     pub fn samples(&self) -> u64 {
         self.nav.state.samples
+    }
+
+    /// Differential centripetal acceleration `(Omega x Omega x P_pair(d))_d` of eq. (2).
+    #[inline]
+    fn centripetal(&self, w: &Vector3<T>) -> Vector3<T> {
+        Vector3::from_fn(|d, _| w.cross(&w.cross(&self.geo.pairs[d]))[d])
+    }
+
+    /// Process one sample of the six readings (eq. 18 order, m/s^2; per lane). Allocates
+    /// nothing.
+    ///
+    /// Readings must be finite; the caller (sensor model or FMU) checks that.
+    #[inline]
+    pub fn step(&mut self, r: &SVector<T, 6>) -> &Estimate<T> {
+        self.step_inline(r)
+    }
+
+    #[inline(always)]
+    fn step_inline(&mut self, r: &SVector<T, 6>) -> &Estimate<T> {
+        let half_t = T::splat(0.5) * T::splat(self.config.sample_period_s);
+        let first = self.nav.state.samples == 0;
+        let a_d = differential_accelerations(r);
+        let omega_prev = self.nav.state.estimate.angular_velocity_b_radps;
+        let p_d_inv = self.geo.p_d_inv;
+        let (omega, integrand) = match self.config.omega_variant {
+            OmegaVariant::Paper => {
+                // Eq. (3), trapezoidal, then eq. (4).
+                if !first {
+                    self.u_d += (self.prev_integrand + a_d) * half_t;
+                }
+                (p_d_inv * self.u_d, a_d)
+            }
+            OmegaVariant::CentripetalCompensated => {
+                if first {
+                    (omega_prev, a_d - self.centripetal(&omega_prev))
+                } else {
+                    // Implicit trapezoid in Omega: start from the previous rate and iterate;
+                    // the map contracts by about |Omega| T per iteration.
+                    let mut w = omega_prev;
+                    let mut g = a_d;
+                    for _ in 0..3 {
+                        g = a_d - self.centripetal(&w);
+                        w = p_d_inv * (self.u_d + (self.prev_integrand + g) * half_t);
+                    }
+                    self.u_d += (self.prev_integrand + g) * half_t;
+                    (w, g)
+                }
+            }
+        };
+        self.prev_integrand = integrand;
+        // Eq. (2): P_D alpha is the differential tangential acceleration.
+        let alpha = p_d_inv * integrand;
+        // Acceleration-level form of eq. (14): each sensor's reading less its rotation-induced
+        // acceleration (eq. 1b) estimates the specific force at the origin, axis by axis;
+        // the two estimates of each axis are weighted by their variances.
+        // Eq. (1b): the rotation-induced acceleration at each sensor, once per sensor.
+        let rot: [Vector3<T>; 3] = std::array::from_fn(|s| {
+            let p = &self.geo.positions[s];
+            alpha.cross(p) + omega.cross(&omega.cross(p))
+        });
+        let mut f_o = Vector3::zeros();
+        for (d, &(i, j)) in AXIS_PAIRS.iter().enumerate() {
+            let mut acc = T::splat(0.0);
+            for (k, s) in [i, j].into_iter().enumerate() {
+                acc += T::splat(self.weights[d][k]) * (r[PAIR_CHANNELS[d][k]] - rot[s][d]);
+            }
+            f_o[d] = acc;
+        }
+        self.nav.advance(&Sample {
+            omega_b: omega,
+            alpha_b: alpha,
+            specific_force_b: f_o,
+        });
+        &self.nav.state.estimate
+    }
+}
+
+impl AllAccelerometerEstimator<F64x4> {
+    /// [`Self::step`] compiled for AVX when the CPU has it, otherwise `step` itself: four
+    /// lanes per instruction instead of two, the same bits (AVX changes the width of the
+    /// IEEE operations, not their results; no fused multiply-add is enabled).
+    #[inline]
+    pub fn step_simd(&mut self, r: &SVector<F64x4, 6>) -> &Estimate<F64x4> {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx") {
+            // SAFETY: the CPU has AVX, the only feature `step_avx` is compiled for.
+            return unsafe { self.step_avx(r) };
+        }
+        self.step_inline(r)
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx")]
+    fn step_avx(&mut self, r: &SVector<F64x4, 6>) -> &Estimate<F64x4> {
+        self.step_inline(r)
+    }
+}
+
+impl AllAccelerometerEstimator<f64> {
+    /// Build from a validated configuration.
+    pub fn new(config: EstimatorConfig) -> Result<Self, EstimatorError> {
+        Self::new_lanes(config)
     }
 
     /// Snapshot of the whole state.
@@ -404,77 +534,6 @@ impl AllAccelerometerEstimator {
         self.nav.state = s.navigator;
         self.u_d = s.differential_velocity_mps;
         self.prev_integrand = s.previous_integrand_mps2;
-    }
-
-    /// Differential centripetal acceleration `(Omega x Omega x P_pair(d))_d` of eq. (2).
-    #[inline]
-    fn centripetal(&self, w: &Vector3<f64>) -> Vector3<f64> {
-        let g = &self.config.geometry;
-        Vector3::from_fn(|d, _| {
-            let (i, j) = AXIS_PAIRS[d];
-            w.cross(&w.cross(&g.p_ij(i, j)))[d]
-        })
-    }
-
-    /// Process one sample of the six readings (eq. 18 order, m/s^2). Allocates nothing.
-    ///
-    /// Readings must be finite; the caller (sensor model or FMU) checks that.
-    pub fn step(&mut self, r: &Readings) -> &Estimate {
-        let t = self.config.sample_period_s;
-        let geo = &self.config.geometry;
-        let first = self.nav.state.samples == 0;
-        let a_d = differential_accelerations(r);
-        let omega_prev = self.nav.state.estimate.angular_velocity_b_radps;
-        let (omega, integrand) = match self.config.omega_variant {
-            OmegaVariant::Paper => {
-                // Eq. (3), trapezoidal, then eq. (4).
-                if !first {
-                    self.u_d += 0.5 * t * (self.prev_integrand + a_d);
-                }
-                (geo.p_d_inv() * self.u_d, a_d)
-            }
-            OmegaVariant::CentripetalCompensated => {
-                if first {
-                    (omega_prev, a_d - self.centripetal(&omega_prev))
-                } else {
-                    // Implicit trapezoid in Omega: start from the previous rate and iterate;
-                    // the map contracts by about |Omega| T per iteration.
-                    let mut w = omega_prev;
-                    let mut g = a_d;
-                    for _ in 0..3 {
-                        g = a_d - self.centripetal(&w);
-                        w = geo.p_d_inv() * (self.u_d + 0.5 * t * (self.prev_integrand + g));
-                    }
-                    self.u_d += 0.5 * t * (self.prev_integrand + g);
-                    (w, g)
-                }
-            }
-        };
-        self.prev_integrand = integrand;
-        // Eq. (2): P_D alpha is the differential tangential acceleration.
-        let alpha = geo.p_d_inv() * integrand;
-        // Acceleration-level form of eq. (14): each sensor's reading less its rotation-induced
-        // acceleration (eq. 1b) estimates the specific force at the origin, axis by axis;
-        // the two estimates of each axis are weighted by their variances.
-        // Eq. (1b): the rotation-induced acceleration at each sensor, once per sensor.
-        let rot: [Vector3<f64>; 3] = std::array::from_fn(|s| {
-            let p = geo.position(s);
-            alpha.cross(&p) + omega.cross(&omega.cross(&p))
-        });
-        let mut f_o = Vector3::zeros();
-        for (d, &(i, j)) in AXIS_PAIRS.iter().enumerate() {
-            let mut acc = 0.0;
-            for (k, s) in [i, j].into_iter().enumerate() {
-                acc += self.weights[d][k] * (r[PAIR_CHANNELS[d][k]] - rot[s][d]);
-            }
-            f_o[d] = acc;
-        }
-        self.nav.advance(&Sample {
-            omega_b: omega,
-            alpha_b: alpha,
-            specific_force_b: f_o,
-        });
-        &self.nav.state.estimate
     }
 }
 

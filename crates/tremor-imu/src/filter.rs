@@ -5,6 +5,7 @@
 //! here is that separation: a 4th-order Butterworth high-pass (voluntary motion and the
 //! integration drift of eqs. 3, 11, 16) followed by a 2nd-order Butterworth low-pass.
 
+use crate::lanes::Lane;
 use nalgebra::Complex;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
@@ -22,7 +23,7 @@ pub struct Biquad {
 }
 
 /// State of one [`Biquad`]: two delay registers.
-pub type BiquadState = [f64; 2];
+pub type BiquadState<T = f64> = [T; 2];
 
 impl Biquad {
     /// Butterworth-type section with quality factor `q`, corner prewarped to `f_hz` at
@@ -41,10 +42,11 @@ impl Biquad {
     }
 
     #[inline]
-    fn run(&self, s: &mut BiquadState, x: f64) -> f64 {
-        let y = self.b[0] * x + s[0];
-        s[0] = self.b[1] * x - self.a[0] * y + s[1];
-        s[1] = self.b[2] * x - self.a[1] * y;
+    fn run<T: Lane>(&self, s: &mut BiquadState<T>, x: T) -> T {
+        let c = |v: f64| T::splat(v);
+        let y = c(self.b[0]) * x + s[0];
+        s[0] = c(self.b[1]) * x - c(self.a[0]) * y + s[1];
+        s[1] = c(self.b[2]) * x - c(self.a[1]) * y;
         y
     }
 
@@ -110,7 +112,7 @@ pub struct BandPass {
 }
 
 /// State of one [`BandPass`] channel.
-pub type BandPassState = [BiquadState; 3];
+pub type BandPassState<T = f64> = [BiquadState<T>; 3];
 
 impl BandPass {
     /// Design for `config` at sampling period `t_s` (validate the config first).
@@ -126,7 +128,7 @@ impl BandPass {
 
     /// Filter one sample.
     #[inline]
-    pub fn run(&self, s: &mut BandPassState, x: f64) -> f64 {
+    pub fn run<T: Lane>(&self, s: &mut BandPassState<T>, x: T) -> T {
         let mut y = x;
         for (sec, st) in self.sections.iter().zip(s.iter_mut()) {
             y = sec.run(st, y);

@@ -18,6 +18,7 @@ pub mod estimator;
 pub mod filter;
 pub mod geometry;
 pub mod kinematics;
+pub mod lanes;
 pub mod sensor;
 
 pub use geometry::{Channel, Geometry, GeometryError, PaperClosure};

@@ -1,12 +1,15 @@
 //! The estimator step and the sensor sample allocate nothing in steady state (issue 5):
 //! a counting global allocator watches a long run of the datasheet, every-effect and paper
-//! sensor presets, the paper and compensated 6A estimators and the 3G-3A baseline.
+//! sensor presets, the paper and compensated 6A estimators (`f64` and four lanes, with the
+//! per-sample increment of the Monte Carlo) and the 3G-3A baseline.
 
 use nalgebra::{UnitQuaternion, Vector3};
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 use tremor_imu::estimator::{AllAccelerometerEstimator, ConventionalConfig, ConventionalEstimator, EstimatorConfig, OmegaVariant};
+use tremor_imu::analysis::increments_6a_lanes;
 use tremor_imu::kinematics::{BodyState, specific_forces};
+use tremor_imu::lanes::{F64x4, pack_readings};
 use tremor_imu::sensor::{AccelParams, AccelerometerArray, GyroParams, GyroTriad};
 use tremor_imu::Geometry;
 
@@ -54,6 +57,10 @@ fn steady_state_steps_allocate_nothing() {
     let mut paper = AllAccelerometerEstimator::new(cfg).unwrap();
     cfg.omega_variant = OmegaVariant::CentripetalCompensated;
     let mut comp = AllAccelerometerEstimator::new(cfg).unwrap();
+    let mut comp_x4 = AllAccelerometerEstimator::<F64x4>::new_lanes(cfg).unwrap();
+    cfg.omega_variant = OmegaVariant::Paper;
+    let mut paper_x4 = AllAccelerometerEstimator::<F64x4>::new_lanes(cfg).unwrap();
+    let mut trials_x4 = paper_x4.clone();
     let mut conv = ConventionalEstimator::new(ConventionalConfig::paper_default()).unwrap();
     let mut state = BodyState::at_rest(UnitQuaternion::identity());
     let mut run = |n: usize| {
@@ -66,6 +73,10 @@ fn steady_state_steps_allocate_nothing() {
             comp.step(&r);
             paper.step(&all_effects.sample(&f));
             comp.step(&paper_sensors.sample(&f));
+            let lanes = pack_readings(&[r, paper_sensors.sample(&f), r, all_effects.sample(&f)]);
+            paper_x4.step_simd(&lanes);
+            comp_x4.step(&lanes);
+            increments_6a_lanes(&mut trials_x4, &lanes, &lanes);
             let g = gyros.sample(&state.angular_velocity_b_radps);
             conv.step(&g, &f[0]);
         }

@@ -9,7 +9,8 @@
 //!   `monte_carlo/*`, `verification_mc/*` count six-channel sensor readings per iteration and
 //!   give `.../sensor_samples_per_s` (one sample = one six-channel reading),
 //!   `.../channel_samples_per_s` (x 6) and, for more than one thread, `.../speedup_vs_1_thread`;
-//!   `fmu/*` count internal samples per `doStep` and give `.../per_internal_sample`.
+//!   `fmu/*` count internal samples per `doStep` and give `.../per_internal_sample`;
+//!   `core/*` with more than one element count lanes and give `.../per_lane_step`.
 //! - Figures other tools wrote: every JSON array in `target/bench/extra/*.json` written by
 //!   this run (the FMPy script writes `fmpy.json`).
 //!
@@ -189,6 +190,8 @@ fn derived(raw: &[Raw]) -> Vec<Value> {
             }
         } else if r.id.starts_with("fmu/") && n > 1.0 {
             out.push(figure(&format!("{}/per_internal_sample", r.id), r.ns / n, "ns/internal-sample"));
+        } else if r.id.starts_with("core/") && n > 1.0 {
+            out.push(figure(&format!("{}/per_lane_step", r.id), r.ns / n, "ns/lane-step"));
         }
     }
     for by_threads in rates.values() {
