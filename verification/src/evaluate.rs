@@ -8,7 +8,7 @@ use crate::register::{Register, Requirement};
 use crate::report::{Builder, Method, Plots, Report, RequirementResult, Summary, Verdict, fmt, fmt_ci};
 use crate::scenario::*;
 use crate::signal::{Welch, sine_fit};
-use crate::stats::{Interval, Moments, Z95, Z999, mean_interval, parallel_moments, parallel_moments_with, splitmix64, variance_interval};
+use crate::stats::{Interval, Moments, Z95, Z999, mean_interval, parallel_moments, splitmix64, variance_interval};
 use nalgebra::{Complex, UnitQuaternion, Vector3};
 use rayon::prelude::*;
 use tremor_imu::estimator::BandPassConfig;
@@ -84,7 +84,7 @@ fn configurations(cx: &mut Ctx) {
     let n = cx.cfg.mc_trials;
     cx.b.config("persample.paper", "Values printed in the paper (Table I) and the paper's closed forms evaluated as printed: eq. (21) with 2.0 deg^2/s^2, eq. (26) with d1 = 20, d2 = 100, d3 = 12 mm, eq. (17).");
     cx.b.config("persample.cov", "Eq. (25) through the as-built estimator (analysis::per_sample_covariance_6a / _3g3a) at rest, Z_B up, T = 1 ms, default geometry (P12 = [-24, 24, 0] mm, P13 = [-12, 12, 100] mm, P23 = [12, -12, 100] mm), l1 = 150 mm; 3850 mm^2/s^4 per accelerometer channel, 2.0 deg^2/s^2 per gyro axis. Per-sample definition of review note 8.");
-    cx.b.config("persample.mc", &format!("{n} trials per design through the as-built estimator (increment_6a / increment_3g3a) and the sensor model: AccelParams::adxl202e_paper() (3846.8 mm^2/s^4 per sample), GyroParams::tokin_cg16d_paper(); trial i seeded splitmix64(base + i); 3G-3A tri-axial accelerometer = channels a1x, a2y, a1z of an array at the origin of {{B}}. Gaussian chi-square (Wilson-Hilferty) 95 % interval of the variance."));
+    cx.b.config("persample.mc", &format!("{n} trials per design through the as-built estimator (increment_6a / increment_3g3a) and the sensor model: AccelParams::adxl202e_paper() (3846.8 mm^2/s^4 per sample), GyroParams::tokin_cg16d_paper(); 6A: trials in chunks of 4096, four at a time on the lanes of one estimator, lane l of chunk c drawing consecutive pairs of samples from one array seeded splitmix64(base + 4 c + l) (the paper preset is memoryless, so the pairs are independent trials); 3G-3A: trial i from a fresh array and gyro triad seeded splitmix64(base + i); 3G-3A tri-axial accelerometer = channels a1x, a2y, a1z of an array at the origin of {{B}}. Gaussian chi-square (Wilson-Hilferty) 95 % interval of the variance."));
     cx.b.config("persample.mc.scaled", &format!("{} trials as persample.mc with every sensor position scaled by k = 2.", cx.cfg.mc_trials_scaled));
     cx.b.config("e2e.native", &format!("At rest, Z_B up, AccelParams::adxl202e_paper() (6A) or plus GyroParams::tokin_cg16d_paper() (3G-3A), default band-pass {}-{} Hz, l1 = 150 mm; {} runs of {} s, first {} s discarded; Welch PSD (Hann, {} samples, 50 % overlap) integrated over 8-12 Hz; t interval (95 %) over runs of the mean square, square-rooted.", BandPassConfig::default().highpass_hz, BandPassConfig::default().lowpass_hz, cx.cfg.e2e_runs, cx.cfg.e2e_duration_s, cx.cfg.e2e_discard_s, cx.cfg.welch_segment));
     cx.b.config("bw.native", &format!("Sine per frequency ({} per decade, 1-100 Hz), noise off, phase -pi/2, default initial conditions; core library (sensor model + 6A estimator); least-squares gain/phase of tremor-band tip X_W vs true tip X_W after {} s, over whole periods (>= max({} s, 4 periods)); -3 dB by linear interpolation in log f (grid) and by bisection (refined).", cx.cfg.sweep_per_decade, cx.cfg.sweep_transient_s, cx.cfg.sweep_min_window_s));
@@ -139,7 +139,7 @@ fn per_sample(cx: &mut Ctx) -> PerSample {
     let c3m = per_sample_covariance_3g3a(&c3cfg, &rest, gvm, avm).expect("valid");
     let n = cx.cfg.mc_trials;
     let bar = cx.progress.bar(n, "Monte Carlo 6A");
-    let m6 = parallel_moments_with(n, bar.as_ref(), || Trial6a::new(&c6cfg, &accel), |t, i| t.run(splitmix64(SEED_MC_6A + i)));
+    let m6 = per_sample_mc_6a(n, bar.as_ref(), &c6cfg, &accel, SEED_MC_6A).expect("the paper preset is memoryless");
     if let Some(b) = bar { b.finish() }
     let bar = cx.progress.bar(n, "Monte Carlo 3G-3A");
     let m3 = parallel_moments(n, bar.as_ref(), |i| trial_3g3a(&c3cfg, &accel, &gyro, splitmix64(SEED_MC_3G3A + i)));
@@ -418,7 +418,7 @@ fn eq26(cx: &mut Ctx, ps: &PerSample) {
     let accel = AccelParams::adxl202e_paper();
     let n2 = cx.cfg.mc_trials_scaled;
     let bar = cx.progress.bar(n2, "Monte Carlo 6A, k = 2");
-    let m2 = parallel_moments_with(n2, bar.as_ref(), || Trial6a::new(&cfg2, &accel), |t, i| t.run(splitmix64(SEED_MC_6A_SCALED + i)));
+    let m2 = per_sample_mc_6a(n2, bar.as_ref(), &cfg2, &accel, SEED_MC_6A_SCALED).expect("the paper preset is memoryless");
     if let Some(b) = bar { b.finish() }
     for d in [0usize, 2] {
         let lr = (ps.m6.variance(d) / m2.variance(d)).ln();
@@ -523,19 +523,13 @@ fn resolution_end_to_end(cx: &mut Ctx) {
     let seg = cx.cfg.welch_segment;
     let runs = cx.cfg.e2e_runs;
     let bar = cx.progress.bar(2 * runs as u64, "runs at rest");
-    let stats = |design: usize| -> Vec<RunStats> {
-        (0..runs)
-            .into_par_iter()
-            .map(|r| {
-                let out = if design == 0 { rest_run_6a(splitmix64(SEED_E2E_6A + r as u64), n) } else { rest_run_3g3a(splitmix64(SEED_E2E_3G3A + r as u64), n) };
-                let (ms, band, psd) = rest_statistics(&out, discard, seg);
-                if let Some(b) = &bar { b.inc(1) }
-                RunStats { ms, band, psd }
-            })
-            .collect()
+    let run_stats = |out: &[Vector3<f64>]| {
+        let (ms, band, psd) = rest_statistics(out, discard, seg);
+        if let Some(b) = &bar { b.inc(1) }
+        RunStats { ms, band, psd }
     };
-    let s6 = stats(0);
-    let s3 = stats(1);
+    let s6 = rest_runs_6a(runs, n, SEED_E2E_6A, |_, out| run_stats(out));
+    let s3: Vec<RunStats> = (0..runs).into_par_iter().map(|r| run_stats(&rest_run_3g3a(splitmix64(SEED_E2E_3G3A + r as u64), n))).collect();
     if let Some(b) = bar { b.finish() }
     let w = Welch { segment: seg, t_s: T_S };
     let mut findings = Vec::new();

@@ -2,11 +2,13 @@
 //! tremor tracking. The FMU jobs replay the same scenarios (same inputs, same seeds).
 
 use nalgebra::{UnitQuaternion, Vector3};
-use tremor_imu::analysis::{Increment, increment_3g3a, increment_6a, increment_6a_reusing, known_state};
+use crate::stats::{CHUNK, Moments, parallel_moments_chunks, splitmix64};
+use tremor_imu::analysis::{Increment, increment_3g3a, increment_6a, increments_6a_lanes, known_state};
 use tremor_imu::estimator::{AllAccelerometerEstimator, ConventionalConfig, ConventionalEstimator, EstimatorConfig, InitialConditions, OmegaVariant};
 use tremor_imu::filter::{BandPass, BandPassState};
 use tremor_imu::geometry::Geometry;
 use tremor_imu::kinematics::{BodyState, Sine, Trajectory, Tremor, specific_forces};
+use tremor_imu::lanes::{F64x4, LANES, lane3, pack_readings};
 use tremor_imu::sensor::{AccelParams, AccelerometerArray, GyroParams, GyroTriad};
 
 /// Sample period T, s.
@@ -36,41 +38,77 @@ pub fn flat(i: &Increment) -> [f64; 9] {
     v
 }
 
-/// One 6A per-sample trial at rest: two noisy samples from a fresh array seeded `seed`.
-pub fn trial_6a(config: &EstimatorConfig, accel: &AccelParams, seed: u64) -> [f64; 9] {
+/// The array of lane `lane` of chunk `chunk` of the 6A per-sample Monte Carlo: seeded
+/// `splitmix64(base + LANES * chunk + lane)`.
+pub fn lane_seed(base: u64, chunk: u64, lane: usize) -> u64 {
+    splitmix64(base + LANES as u64 * chunk + lane as u64)
+}
+
+/// One 6A per-sample trial at rest, alone: the definition [`Trials6a`] runs four at a time.
+///
+/// Trial `i` is offset `k = i % CHUNK` of chunk `c = i / CHUNK`, which is lane `l = k % 4` of
+/// group `g = k / 4`. The trial's readings are samples `2g` and `2g + 1` of an array seeded
+/// [`lane_seed`]`(base, c, l)`, at rest, and its quantities are their [`increment_6a`] from
+/// the known state. Consecutive pairs of one array are independent trials when the sensor
+/// is memoryless (the paper's preset is: white noise only).
+pub fn trial_6a(config: &EstimatorConfig, accel: &AccelParams, base: u64, i: u64) -> [f64; 9] {
+    let (c, k) = (i / CHUNK, i % CHUNK);
+    let (g, l) = (k / LANES as u64, (k % LANES as u64) as usize);
     let known = known_state(config, &rest());
     let f = specific_forces(&config.geometry, &rest());
-    let mut arr = AccelerometerArray::new(*accel, T_S, seed).expect("valid sensor");
+    let mut arr = AccelerometerArray::new(*accel, T_S, lane_seed(base, c, l)).expect("valid sensor");
+    for _ in 0..2 * g {
+        arr.sample(&f);
+    }
     let a = arr.sample(&f);
     let b = arr.sample(&f);
     flat(&increment_6a(&known, &a, &b).expect("valid config"))
 }
 
-/// [`trial_6a`] with the array and the estimator built once and reseeded / reset per trial:
-/// `Trial6a::new(config, accel).run(seed) == trial_6a(config, accel, seed)`, bit for bit.
+/// The 6A per-sample trials of a chunk, four at a time: one array per lane, running through
+/// the chunk, and one [`AllAccelerometerEstimator`] on [`F64x4`] lanes, reset per group of
+/// four trials. Bit-identical, trial by trial, to [`trial_6a`].
 #[derive(Clone, Debug)]
-pub struct Trial6a {
+pub struct Trials6a {
+    base: u64,
     f: [Vector3<f64>; 3],
-    arr: AccelerometerArray,
-    est: AllAccelerometerEstimator,
+    arrays: [AccelerometerArray; LANES],
+    est: AllAccelerometerEstimator<F64x4>,
 }
 
-impl Trial6a {
-    pub fn new(config: &EstimatorConfig, accel: &AccelParams) -> Self {
-        let known = known_state(config, &rest());
-        Trial6a {
-            f: specific_forces(&config.geometry, &rest()),
-            arr: AccelerometerArray::new(*accel, T_S, 0).expect("valid sensor"),
-            est: AllAccelerometerEstimator::new(known).expect("valid config"),
+impl Trials6a {
+    /// Trials of the seed base `base`. Errors if the sensor is not memoryless.
+    pub fn new(config: &EstimatorConfig, accel: &AccelParams, base: u64) -> Result<Self, String> {
+        let arr = AccelerometerArray::new(*accel, T_S, 0).map_err(|e| e.to_string())?;
+        if !arr.is_memoryless() {
+            return Err("per-sample trials draw consecutive samples of one array: the sensor must be memoryless (no bias instability, random walk or anti-alias filter)".into());
         }
+        Ok(Trials6a {
+            base,
+            f: specific_forces(&config.geometry, &rest()),
+            arrays: std::array::from_fn(|_| arr.clone()),
+            est: AllAccelerometerEstimator::new_lanes(known_state(config, &rest())).map_err(|e| e.to_string())?,
+        })
     }
 
-    /// One trial with a fresh array seeded `seed`.
-    pub fn run(&mut self, seed: u64) -> [f64; 9] {
-        self.arr.reseed(seed);
-        let a = self.arr.sample(&self.f);
-        let b = self.arr.sample(&self.f);
-        flat(&increment_6a_reusing(&mut self.est, &a, &b))
+    /// Run the trials `range` of chunk `chunk` (the range starts at the chunk's first trial)
+    /// and push each one's quantities into `m`, in trial order.
+    pub fn run_chunk(&mut self, chunk: u64, range: std::ops::Range<u64>, m: &mut Moments<9>) {
+        assert_eq!(range.start, chunk * CHUNK, "a chunk's trials start at its first");
+        for (l, a) in self.arrays.iter_mut().enumerate() {
+            a.reseed(lane_seed(self.base, chunk, l));
+        }
+        let f = self.f;
+        let mut i = range.start;
+        while i < range.end {
+            let r0 = pack_readings(&std::array::from_fn(|l| self.arrays[l].sample(&f)));
+            let r1 = pack_readings(&std::array::from_fn(|l| self.arrays[l].sample(&f)));
+            let inc = increments_6a_lanes(&mut self.est, &r0, &r1);
+            for d in inc.iter().take((range.end - i).min(LANES as u64) as usize) {
+                m.push(&flat(d));
+            }
+            i += LANES as u64;
+        }
     }
 }
 
@@ -100,6 +138,48 @@ pub fn rest_run_6a(seed: u64, samples: usize) -> Vec<Vector3<f64>> {
     let mut arr = AccelerometerArray::new(AccelParams::adxl202e_paper(), T_S, seed).expect("valid sensor");
     let mut est = AllAccelerometerEstimator::new(cfg).expect("valid config");
     (0..samples).map(|_| est.step(&arr.sample(&f)).tremor_tip_displacement_w_m).collect()
+}
+
+/// [`rest_run_6a`] of four seeds at once, on the lanes of one estimator: element `l` is
+/// `rest_run_6a(seeds[l], samples)`, bit for bit.
+pub fn rest_runs_6a_lanes(seeds: [u64; LANES], samples: usize) -> [Vec<Vector3<f64>>; LANES] {
+    let cfg = EstimatorConfig::paper_default();
+    let f = specific_forces(&cfg.geometry, &rest());
+    let mut arrays = seeds.map(|s| AccelerometerArray::new(AccelParams::adxl202e_paper(), T_S, s).expect("valid sensor"));
+    let mut est = AllAccelerometerEstimator::<F64x4>::new_lanes(cfg).expect("valid config");
+    let mut out: [Vec<Vector3<f64>>; LANES] = std::array::from_fn(|_| Vec::with_capacity(samples));
+    for _ in 0..samples {
+        let r = pack_readings(&std::array::from_fn(|l| arrays[l].sample(&f)));
+        let tip = est.step_simd(&r).tremor_tip_displacement_w_m;
+        for (l, o) in out.iter_mut().enumerate() {
+            o.push(lane3(&tip, l));
+        }
+    }
+    out
+}
+
+/// The 6A per-sample Monte Carlo of the verification: trials `0..n` of [`Trials6a`] over
+/// the rayon pool, in chunks ([`parallel_moments_chunks`]).
+pub fn per_sample_mc_6a(n: u64, progress: Option<&indicatif::ProgressBar>, config: &EstimatorConfig, accel: &AccelParams, base: u64) -> Result<Moments<9>, String> {
+    Trials6a::new(config, accel, base)?;
+    Ok(parallel_moments_chunks(n, progress, || Trials6a::new(config, accel, base).expect("checked above"), |t, c, range, m| t.run_chunk(c, range, m)))
+}
+
+/// The 6A runs at rest of the end-to-end figures: run `r` is [`rest_run_6a`] of seed
+/// `splitmix64(base + r)`, computed four at a time ([`rest_runs_6a_lanes`]) over the rayon
+/// pool; `each(r, output)` reduces a run as soon as its group is done. In run order.
+pub fn rest_runs_6a<R: Send>(runs: usize, samples: usize, base: u64, each: impl Fn(usize, &[Vector3<f64>]) -> R + Sync) -> Vec<R> {
+    use rayon::prelude::*;
+    (0..runs.div_ceil(LANES))
+        .into_par_iter()
+        .flat_map_iter(|g| {
+            let seeds = std::array::from_fn(|l| splitmix64(base + (g * LANES + l) as u64));
+            let outs = rest_runs_6a_lanes(seeds, samples);
+            // The lanes past `runs` (a short last group) are not kept.
+            let keep = (runs - g * LANES).min(LANES);
+            outs.iter().take(keep).enumerate().map(|(l, o)| each(g * LANES + l, o)).collect::<Vec<_>>()
+        })
+        .collect()
 }
 
 /// 3G-3A at rest with noisy gyros and accelerometer: tremor-band tip displacement, m.
@@ -204,18 +284,47 @@ pub fn tremor_scenario() -> (Tremor, InitialConditions) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::stats::splitmix64;
 
     #[test]
-    fn reused_trial_is_bit_identical_to_a_fresh_one() {
+    fn lane_trials_are_the_single_trials() {
         let cfg = EstimatorConfig::paper_default();
-        for accel in [AccelParams::adxl202e_paper(), AccelParams::adxl202e_datasheet()] {
-            let mut t = Trial6a::new(&cfg, &accel);
-            for i in 0..20 {
-                let seed = splitmix64(SEED_MC_6A + i);
-                let fast = t.run(seed).map(f64::to_bits);
-                assert_eq!(fast, trial_6a(&cfg, &accel, seed).map(f64::to_bits), "trial {i}");
-            }
+        let accel = AccelParams::adxl202e_paper();
+        let mut t = Trials6a::new(&cfg, &accel, SEED_MC_6A).unwrap();
+        // Chunk 1, a short one (not a multiple of the lanes), so that both the chunk seeds
+        // and the cut-off of the last group are exercised.
+        let range = CHUNK..CHUNK + 23;
+        let mut batch = Moments::<9>::default();
+        t.run_chunk(1, range.clone(), &mut batch);
+        let mut one = Moments::<9>::default();
+        for i in range {
+            one.push(&trial_6a(&cfg, &accel, SEED_MC_6A, i));
+        }
+        assert_eq!(batch.n, 23);
+        assert_eq!(batch.sum.map(f64::to_bits), one.sum.map(f64::to_bits));
+        assert_eq!(batch.sum_sq.map(f64::to_bits), one.sum_sq.map(f64::to_bits));
+        // Distinct trials: no two lanes or groups repeat a draw.
+        let firsts: Vec<u64> = (0..8).map(|i| trial_6a(&cfg, &accel, SEED_MC_6A, CHUNK + i)[8].to_bits()).collect();
+        let mut uniq = firsts.clone();
+        uniq.sort_unstable();
+        uniq.dedup();
+        assert_eq!(uniq.len(), firsts.len());
+    }
+
+    #[test]
+    fn trials_need_a_memoryless_sensor() {
+        let cfg = EstimatorConfig::paper_default();
+        assert!(Trials6a::new(&cfg, &AccelParams::adxl202e_paper(), 0).is_ok());
+        let err = Trials6a::new(&cfg, &AccelParams::adxl202e_datasheet(), 0).unwrap_err();
+        assert!(err.contains("memoryless"), "{err}");
+    }
+
+    #[test]
+    fn lane_rest_runs_are_the_single_runs() {
+        let seeds = [11, 12, 13, 14].map(splitmix64);
+        let lanes = rest_runs_6a_lanes(seeds, 3000);
+        for (l, &s) in seeds.iter().enumerate() {
+            let one = rest_run_6a(s, 3000);
+            assert!(lanes[l].iter().zip(&one).all(|(a, b)| a.map(f64::to_bits) == b.map(f64::to_bits)), "lane {l}");
         }
     }
 }

@@ -118,6 +118,10 @@ pub fn parallel_moments<const N: usize>(
     parallel_moments_with(trials, progress, || (), |_, i| trial(i))
 }
 
+/// Trials per chunk, the unit of work of one rayon task. Fixed, so that which trials share
+/// a chunk (and so a chunk's state) does not depend on the number of threads.
+pub const CHUNK: u64 = 4096;
+
 /// [`parallel_moments`] with a scratch state per chunk, built by `init` and handed to every
 /// trial of the chunk (e.g. a sensor and an estimator to reseed and reset rather than build
 /// per trial). Same chunks, same merge order: the trials must not depend on what earlier
@@ -128,17 +132,31 @@ pub fn parallel_moments_with<const N: usize, S>(
     init: impl Fn() -> S + Sync,
     trial: impl Fn(&mut S, u64) -> [f64; N] + Sync,
 ) -> Moments<N> {
+    parallel_moments_chunks(trials, progress, init, |state, _, range, m| {
+        for i in range {
+            m.push(&trial(state, i));
+        }
+    })
+}
+
+/// The general form: `chunk(state, c, range, moments)` runs the trials `range` of chunk `c`
+/// (`c * CHUNK ..`, the last chunk possibly short) and pushes each one's quantities into
+/// `moments` in trial order. One state per chunk from `init`; the chunk moments are merged in
+/// chunk order, so the result is bit-identical for any number of threads.
+pub fn parallel_moments_chunks<const N: usize, S>(
+    trials: u64,
+    progress: Option<&indicatif::ProgressBar>,
+    init: impl Fn() -> S + Sync,
+    chunk: impl Fn(&mut S, u64, std::ops::Range<u64>, &mut Moments<N>) + Sync,
+) -> Moments<N> {
     use rayon::prelude::*;
-    const CHUNK: u64 = 4096;
     let chunks = trials.div_ceil(CHUNK);
     let parts: Vec<Moments<N>> = (0..chunks)
         .into_par_iter()
         .map(|c| {
             let mut m = Moments::default();
             let mut state = init();
-            for i in c * CHUNK..((c + 1) * CHUNK).min(trials) {
-                m.push(&trial(&mut state, i));
-            }
+            chunk(&mut state, c, c * CHUNK..((c + 1) * CHUNK).min(trials), &mut m);
             if let Some(p) = progress {
                 p.inc(m.n);
             }

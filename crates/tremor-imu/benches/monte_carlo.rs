@@ -1,18 +1,19 @@
-//! Monte Carlo throughput of the verification's per-trial kernels, on one core and on all
-//! cores (rayon), and how it scales with the number of trials (issue 5).
+//! Monte Carlo throughput of the verification's kernels, on one core and on all cores
+//! (rayon), and how it scales with the number of trials (issue 5).
 //!
 //! The kernels are the ones `verification/src/scenario.rs` runs, rebuilt here from the core
 //! library so that this crate does not depend on the verification crate (the engine itself is
-//! benchmarked by `crates/tremor-imu-fmu/benches/verification_mc.rs`):
-//! - `persample_6a`: one per-sample trial (review note 8) = a fresh paper-preset
-//!   `AccelerometerArray` seeded `splitmix64(base + i)` (one array per chunk, reseeded per
-//!   trial), two noisy six-channel readings at rest, `analysis::increment_6a_reusing` (one
-//!   estimator per chunk, reset per trial) from the known state; the nine increments go into running
-//!   sums and sums of squares. Trials are split into chunks of 4096 over rayon, as
-//!   `verification::stats::parallel_moments` does.
-//! - `rest_run_6a`: the long-run kernel = one array and one estimator stepping N samples at
-//!   rest, the tremor-band tip displacement kept per sample (as `scenario::rest_run_6a`);
-//!   runs in parallel over rayon.
+//! benchmarked by `crates/xtask/benches/verification_mc.rs`):
+//! - `persample_6a`: per-sample trials (review note 8) in chunks of 4096 over rayon, as
+//!   `verification::scenario::per_sample_mc_6a`: per chunk, four paper-preset arrays (one per
+//!   lane, reseeded at the chunk's start) and one `AllAccelerometerEstimator<F64x4>`; per group
+//!   of four trials, two noisy six-channel readings per lane at rest and
+//!   `analysis::increments_6a_lanes` from the known state; the nine increments of each trial
+//!   go into running sums and sums of squares.
+//! - `rest_run_6a`: the long-run kernel = four arrays and one lane estimator stepping N
+//!   samples at rest, the tremor-band tip displacement kept per sample (as
+//!   `scenario::rest_runs_6a_lanes`), groups of four runs in parallel over rayon.
+//! - `rest_run_6a_f64`: the same runs one at a time on the `f64` estimator, for comparison.
 //!
 //! Throughput is declared as `Elements` = six-channel sensor readings per iteration;
 //! `cargo xtask bench` turns the medians into sensor-samples/s (one sample = one six-channel
@@ -24,13 +25,14 @@ use nalgebra::{UnitQuaternion, Vector3};
 use rayon::prelude::*;
 use std::hint::black_box;
 use std::time::Duration;
-use tremor_imu::analysis::{Increment, increment_6a_reusing, known_state};
+use tremor_imu::analysis::{increments_6a_lanes, known_state};
 use tremor_imu::estimator::{AllAccelerometerEstimator, EstimatorConfig};
 use tremor_imu::kinematics::{BodyState, specific_forces};
+use tremor_imu::lanes::{F64x4, LANES, pack_readings};
 use tremor_imu::sensor::{AccelParams, AccelerometerArray};
 
 const T_S: f64 = tremor_imu::DEFAULT_SAMPLE_PERIOD_S;
-/// Chunk of trials per rayon task, as in `verification::stats::parallel_moments`.
+/// Chunk of trials per rayon task, as in `verification::stats::CHUNK`.
 const CHUNK: u64 = 4096;
 const SEED_BASE: u64 = 0x6A00_0000;
 
@@ -48,41 +50,6 @@ fn splitmix64(x: u64) -> u64 {
 
 fn rest() -> BodyState {
     BodyState::at_rest(UnitQuaternion::identity())
-}
-
-fn flat(i: &Increment) -> [f64; 9] {
-    let mut v = [0.0; 9];
-    for k in 0..3 {
-        v[k] = i.angle_b_rad[k];
-        v[3 + k] = i.origin_displacement_w_m[k];
-        v[6 + k] = i.tip_displacement_w_m[k];
-    }
-    v
-}
-
-/// `verification::scenario::Trial6a`: the array and the estimator are built once per chunk,
-/// then reseeded / reset per trial (bit-identical to building them per trial).
-struct Trial6a {
-    f: [Vector3<f64>; 3],
-    arr: AccelerometerArray,
-    est: AllAccelerometerEstimator,
-}
-
-impl Trial6a {
-    fn new(config: &EstimatorConfig, accel: &AccelParams) -> Self {
-        Trial6a {
-            f: specific_forces(&config.geometry, &rest()),
-            arr: AccelerometerArray::new(*accel, T_S, 0).expect("valid sensor"),
-            est: AllAccelerometerEstimator::new(known_state(config, &rest())).expect("valid config"),
-        }
-    }
-
-    fn run(&mut self, seed: u64) -> [f64; 9] {
-        self.arr.reseed(seed);
-        let a = self.arr.sample(&self.f);
-        let b = self.arr.sample(&self.f);
-        flat(&increment_6a_reusing(&mut self.est, &a, &b))
-    }
 }
 
 #[derive(Clone, Copy, Default)]
@@ -109,21 +76,38 @@ impl Moments {
     }
 }
 
-/// `verification::stats::parallel_moments_with` of `Trial6a` (without the progress bar).
+/// One chunk of `verification::scenario::Trials6a`.
+fn persample_chunk(cfg: &EstimatorConfig, accel: &AccelParams, c: u64, trials: u64) -> Moments {
+    let known = known_state(cfg, &rest());
+    let f = specific_forces(&cfg.geometry, &rest());
+    let mut arrays: [AccelerometerArray; LANES] =
+        std::array::from_fn(|l| AccelerometerArray::new(*accel, T_S, splitmix64(SEED_BASE + LANES as u64 * c + l as u64)).expect("valid sensor"));
+    let mut est = AllAccelerometerEstimator::<F64x4>::new_lanes(known).expect("valid config");
+    let mut m = Moments::default();
+    let end = ((c + 1) * CHUNK).min(trials);
+    let mut i = c * CHUNK;
+    while i < end {
+        let r0 = pack_readings(&std::array::from_fn(|l| arrays[l].sample(&f)));
+        let r1 = pack_readings(&std::array::from_fn(|l| arrays[l].sample(&f)));
+        for d in increments_6a_lanes(&mut est, &r0, &r1).iter().take((end - i).min(LANES as u64) as usize) {
+            let mut v = [0.0; 9];
+            for k in 0..3 {
+                v[k] = d.angle_b_rad[k];
+                v[3 + k] = d.origin_displacement_w_m[k];
+                v[6 + k] = d.tip_displacement_w_m[k];
+            }
+            m.push(&v);
+        }
+        i += LANES as u64;
+    }
+    m
+}
+
+/// `verification::scenario::per_sample_mc_6a` (without the progress bar).
 fn persample_6a(trials: u64) -> Moments {
     let cfg = EstimatorConfig::paper_default();
     let accel = AccelParams::adxl202e_paper();
-    let parts: Vec<Moments> = (0..trials.div_ceil(CHUNK))
-        .into_par_iter()
-        .map(|c| {
-            let mut m = Moments::default();
-            let mut t = Trial6a::new(&cfg, &accel);
-            for i in c * CHUNK..((c + 1) * CHUNK).min(trials) {
-                m.push(&t.run(splitmix64(SEED_BASE + i)));
-            }
-            m
-        })
-        .collect();
+    let parts: Vec<Moments> = (0..trials.div_ceil(CHUNK)).into_par_iter().map(|c| persample_chunk(&cfg, &accel, c, trials)).collect();
     let mut total = Moments::default();
     for p in &parts {
         total.merge(p);
@@ -131,8 +115,32 @@ fn persample_6a(trials: u64) -> Moments {
     total
 }
 
-/// `verification::scenario::rest_run_6a`, `runs` of them in parallel.
+/// `verification::scenario::rest_runs_6a`: groups of four runs on lanes, in parallel.
 fn rest_runs_6a(runs: u64, samples: usize) -> f64 {
+    (0..runs.div_ceil(LANES as u64))
+        .into_par_iter()
+        .map(|g| {
+            let cfg = EstimatorConfig::paper_default();
+            let f = specific_forces(&cfg.geometry, &rest());
+            let mut arrays: [AccelerometerArray; LANES] = std::array::from_fn(|l| {
+                AccelerometerArray::new(AccelParams::adxl202e_paper(), T_S, splitmix64(0xE2E6_0000 + g * LANES as u64 + l as u64)).unwrap()
+            });
+            let mut est = AllAccelerometerEstimator::<F64x4>::new_lanes(cfg).unwrap();
+            let mut out: [Vec<Vector3<f64>>; LANES] = std::array::from_fn(|_| Vec::with_capacity(samples));
+            for _ in 0..samples {
+                let tip = est.step_simd(&pack_readings(&std::array::from_fn(|l| arrays[l].sample(&f)))).tremor_tip_displacement_w_m;
+                for (l, o) in out.iter_mut().enumerate() {
+                    o.push(tip.map(|x| x.0[l]));
+                }
+            }
+            let keep = (runs - g * LANES as u64).min(LANES as u64) as usize;
+            out[..keep].iter().flatten().map(|v| v.norm_squared()).sum::<f64>()
+        })
+        .sum()
+}
+
+/// The same runs one at a time on the `f64` estimator (the kernel before the lanes).
+fn rest_runs_6a_f64(runs: u64, samples: usize) -> f64 {
     (0..runs)
         .into_par_iter()
         .map(|r| {
@@ -168,7 +176,7 @@ fn monte_carlo(c: &mut Criterion) {
             });
         }
     }
-    let (samples, runs): (usize, &[u64]) = if quick() { (100, &[2]) } else { (10_000, &[2, 16]) };
+    let (samples, runs): (usize, &[u64]) = if quick() { (100, &[4]) } else { (10_000, &[4, 16]) };
     for threads in thread_counts() {
         let p = pool(threads);
         for &r in runs {
@@ -177,6 +185,11 @@ fn monte_carlo(c: &mut Criterion) {
                 BenchmarkId::new(format!("rest_run_6a/threads_{threads}"), format!("runs_{r}_x_{samples}")),
                 &r,
                 |b, &r| b.iter(|| black_box(p.install(|| rest_runs_6a(r, samples)))),
+            );
+            g.bench_with_input(
+                BenchmarkId::new(format!("rest_run_6a_f64/threads_{threads}"), format!("runs_{r}_x_{samples}")),
+                &r,
+                |b, &r| b.iter(|| black_box(p.install(|| rest_runs_6a_f64(r, samples)))),
             );
         }
     }

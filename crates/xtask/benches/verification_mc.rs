@@ -1,9 +1,9 @@
-//! Monte Carlo throughput of the verification engine itself (issue 5): the public
-//! `verification::stats::parallel_moments_with` over `verification::scenario::Trial6a` (the
-//! per-sample Monte Carlo of `evaluate::per_sample`, paper preset, paper estimator, seeds
-//! `splitmix64(SEED_MC_6A + i)`), and the long runs at rest of the end-to-end figures
-//! (`scenario::rest_run_6a`, rayon over runs as in `evaluate`), on one thread and on every
-//! core.
+//! Monte Carlo throughput of the verification engine itself (issue 5), through the functions
+//! `evaluate` calls: `verification::scenario::per_sample_mc_6a` (the per-sample Monte Carlo
+//! of `evaluate::per_sample`: paper preset, paper estimator, `Trials6a` four trials at a time
+//! on `F64x4` lanes, chunks over rayon) and `scenario::rest_runs_6a` (the long runs at rest of
+//! the end-to-end figures, four runs at a time on lanes, groups over rayon), on one thread and
+//! on every core.
 //!
 //! It lives in xtask so that only `cargo xtask bench` (and `cargo test --workspace
 //! --all-targets`, once, in test mode) compiles the verification crate for it: the core and
@@ -14,13 +14,11 @@
 //! Ids: `verification_mc/<kernel>/threads_<k>/<size>`.
 
 use criterion::{BenchmarkId, Criterion, SamplingMode, Throughput, criterion_group, criterion_main};
-use rayon::prelude::*;
 use std::hint::black_box;
 use std::time::Duration;
 use tremor_imu::estimator::EstimatorConfig;
 use tremor_imu::sensor::AccelParams;
-use verification::scenario::{SEED_E2E_6A, SEED_MC_6A, Trial6a, rest_run_6a};
-use verification::stats::{parallel_moments_with, splitmix64};
+use verification::scenario::{SEED_E2E_6A, SEED_MC_6A, per_sample_mc_6a, rest_runs_6a};
 
 /// `cargo test` runs benches once without `--bench`: keep that quick.
 fn quick() -> bool {
@@ -48,20 +46,20 @@ fn engine(c: &mut Criterion) {
             g.throughput(Throughput::Elements(2 * n));
             g.bench_with_input(BenchmarkId::new(format!("persample_6a/threads_{threads}"), format!("trials_{n}")), &n, |b, &n| {
                 b.iter(|| {
-                    let m = p.install(|| parallel_moments_with(n, None, || Trial6a::new(&cfg, &accel), |t, i| t.run(splitmix64(SEED_MC_6A + i))));
+                    let m = p.install(|| per_sample_mc_6a(n, None, &cfg, &accel, SEED_MC_6A)).expect("memoryless preset");
                     black_box(m.sum_sq[0])
                 })
             });
         }
     }
-    let (samples, runs) = if quick() { (100, 2u64) } else { (10_000, 16) };
+    let (samples, runs) = if quick() { (100, 2usize) } else { (10_000, 16) };
     for threads in thread_counts() {
         let p = pool(threads);
-        g.throughput(Throughput::Elements(runs * samples as u64));
+        g.throughput(Throughput::Elements((runs * samples) as u64));
         g.bench_function(BenchmarkId::new(format!("rest_run_6a/threads_{threads}"), format!("runs_{runs}_x_{samples}")), |b| {
             b.iter(|| {
-                let out: Vec<_> = p.install(|| (0..runs).into_par_iter().map(|r| rest_run_6a(splitmix64(SEED_E2E_6A + r), samples)).collect());
-                black_box(out.len())
+                let ms: Vec<f64> = p.install(|| rest_runs_6a(runs, samples, SEED_E2E_6A, |_, o| o.iter().map(|v| v.norm_squared()).sum()));
+                black_box(ms.iter().sum::<f64>())
             })
         });
     }
