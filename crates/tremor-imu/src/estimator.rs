@@ -11,7 +11,9 @@
 
 use crate::filter::{BandPass, BandPassState};
 use crate::geometry::{AXIS_PAIRS, Channel, Geometry};
-use crate::lanes::{F64x4, Lane, splat_quaternion, splat3};
+use crate::lanes::{Lane, splat_quaternion, splat3};
+#[cfg(doc)]
+use crate::lanes::F64x4;
 use crate::{G0, gravity_w};
 use nalgebra::{Matrix3, Quaternion, SVector, SimdBool, UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
@@ -525,12 +527,12 @@ impl<T: Lane> AllAccelerometerEstimator<T> {
     }
 }
 
-impl AllAccelerometerEstimator<F64x4> {
-    /// [`Self::step`] compiled for AVX when the CPU has it, otherwise `step` itself: four
-    /// lanes per instruction instead of two, the same bits (AVX changes the width of the
-    /// IEEE operations, not their results; no fused multiply-add is enabled).
+impl<T: Lane> AllAccelerometerEstimator<T> {
+    /// [`Self::step`] compiled for AVX when the CPU has it, otherwise `step` itself: for
+    /// [`F64x4`], four lanes per instruction instead of two. The same bits: AVX changes the
+    /// width of the IEEE operations, not their results, and no fused multiply-add is enabled.
     #[inline]
-    pub fn step_simd(&mut self, r: &SVector<F64x4, 6>) -> &Estimate<F64x4> {
+    pub fn step_simd(&mut self, r: &SVector<T, 6>) -> &Estimate<T> {
         #[cfg(target_arch = "x86_64")]
         if std::arch::is_x86_feature_detected!("avx") {
             // SAFETY: the CPU has AVX, the only feature `step_avx` is compiled for.
@@ -541,7 +543,7 @@ impl AllAccelerometerEstimator<F64x4> {
 
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx")]
-    fn step_avx(&mut self, r: &SVector<F64x4, 6>) -> &Estimate<F64x4> {
+    fn step_avx(&mut self, r: &SVector<T, 6>) -> &Estimate<T> {
         self.step_inline(r)
     }
 }
@@ -660,6 +662,7 @@ impl ConventionalEstimator {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::lanes::F64x4;
     use nalgebra::SimdValue;
     use crate::kinematics::{BodyState, ideal_readings};
     use std::f64::consts::PI;
