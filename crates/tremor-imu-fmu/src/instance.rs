@@ -818,10 +818,10 @@ pub unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T],
     }
 }
 
-/// Mutable variant of [`slice`].
+/// Mutable variant of [`slice()`].
 ///
 /// # Safety
-/// As [`slice`].
+/// As [`slice()`].
 pub unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T], String> {
     if n == 0 {
         Ok(&mut [])

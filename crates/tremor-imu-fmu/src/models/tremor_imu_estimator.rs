@@ -1,5 +1,5 @@
 //! `TremorImuEstimator`: six accelerometer readings in (recorded data or another sensor
-//! model), screened for bad data ([`screening`]), the estimates of the 6A estimator out.
+//! model), screened for bad data ([`super::screening`]), the estimates of the 6A estimator out.
 
 use super::screening::{Screen, ScreenVrs};
 use super::shared::{self, EstimateVrs, EstimatorVrs};
