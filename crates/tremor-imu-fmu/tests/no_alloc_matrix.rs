@@ -9,7 +9,6 @@
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 use std::ffi::{CString, c_void};
-use tremor_imu::Channel;
 use tremor_imu::kinematics::{Trajectory, Tremor, ideal_readings};
 use tremor_imu::sensor::{AccelParams, Effects};
 use tremor_imu_fmu::variables::{Causality, Kind, Variable};
@@ -56,34 +55,7 @@ fn all_effects() -> Vec<(String, Param)> {
     let mut p = AccelParams::adxl202e_datasheet();
     p.temperature_offset_k = 10.0;
     assert_eq!(p.active_effects(), Effects::all());
-    let mut v = Vec::new();
-    let mut real = |n: String, x: f64| v.push((n, Param::Real(x)));
-    let axis = ["x", "y", "z"];
-    for (i, c) in Channel::ALL.into_iter().enumerate() {
-        let ch = c.name();
-        real(format!("sensor.scale_factor_error.{ch}"), p.scale_factor_error[i]);
-        real(format!("sensor.constant_bias.{ch}"), p.constant_bias_mps2[i]);
-        real(format!("sensor.temperature_bias.{ch}"), p.temperature_bias_mps2_per_k[i]);
-        real(format!("sensor.temperature_scale_factor.{ch}"), p.temperature_scale_factor_per_k[i]);
-        for k in 0..2 {
-            real(format!("sensor.misalignment.{ch}.toward_{}", axis[(c.axis() + 1 + k) % 3]), p.misalignment_rad[i][k]);
-        }
-    }
-    for (n, x) in [
-        ("cross_axis_sensitivity", p.cross_axis_sensitivity),
-        ("temperature_offset", p.temperature_offset_k),
-        ("bias_instability", p.bias_instability_mps2),
-        ("bias_correlation_time", p.bias_correlation_time_s),
-        ("bias_random_walk", p.bias_random_walk_mps2_per_rts),
-        ("noise_density", p.noise_density_mps2_per_rthz),
-        ("antialias_cutoff", p.antialias_cutoff_hz),
-        ("range", p.range_mps2),
-        ("duty_cycle_period", p.duty_cycle_period_s),
-        ("counter_clock", p.counter_clock_hz),
-    ] {
-        real(format!("sensor.{n}"), x);
-    }
-    v
+    tremor_imu_fmu::models::tremor_imu::sensor_parameters(&p).into_iter().map(|(n, x)| (n, Param::Real(x))).collect()
 }
 
 struct Table {

@@ -88,8 +88,8 @@ fn effects_from(b: [bool; 11]) -> Effects {
     }
 }
 
-fn declare_sensor(b: &mut TableBuilder) -> SensorVrs {
-    let d = AccelParams::adxl202e_paper();
+/// The sensor-model parameters of the table, with `d`'s values as their start values.
+fn declare_sensor(b: &mut TableBuilder, d: &AccelParams) -> SensorVrs {
     let seed = b.seed(
         "sensor.seed",
         1,
@@ -251,6 +251,21 @@ fn declare_sensor(b: &mut TableBuilder) -> SensorVrs {
     }
 }
 
+/// The Real `sensor.*` parameters that set the sensor model to `p`, by name: what an importer
+/// sets before initialisation to run another part than the default paper preset, e.g.
+/// `AccelParams::adxl202e_datasheet()`. Read from the variable table declared with `p` as its
+/// start values, so the names are the table's own. The effect switches are left out (they
+/// are Booleans, all on by default).
+pub fn sensor_parameters(p: &AccelParams) -> Vec<(String, f64)> {
+    let mut b = TableBuilder::new();
+    declare_sensor(&mut b, p);
+    b.finish()
+        .into_iter()
+        .filter(|v| v.name.starts_with("sensor.") && matches!(v.start, Scalar::Real(_)))
+        .map(|v| (v.name, v.start.real()))
+        .collect()
+}
+
 /// The sensor parameters from the value array (`noise_enabled` applied).
 fn accel_params(v: &[Scalar], s: &SensorVrs) -> AccelParams {
     let r = |i: usize| v[i].real();
@@ -340,7 +355,7 @@ fn build() -> (Vec<Variable>, Box<dyn Model>) {
         "Take the estimator's initial attitude and angular velocity from the inputs at the end \
          of initialisation (the truth at startTime) instead of estimator.initial.*",
     );
-    let sensor = declare_sensor(&mut b);
+    let sensor = declare_sensor(&mut b, &AccelParams::adxl202e_paper());
     let readings = b.channels(
         "readings",
         Output,
@@ -470,5 +485,30 @@ impl Model for TremorImu {
 
     fn reset(&mut self) {
         self.run = None;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sensor_parameters_set_the_sensor_model_to_the_part() {
+        // A table with the default (paper) start values, then the datasheet part with every
+        // effect in force set by name: the model reads back exactly that part.
+        let mut b = TableBuilder::new();
+        let vrs = declare_sensor(&mut b, &AccelParams::adxl202e_paper());
+        let vars = b.finish();
+        let mut values: Vec<Scalar> = vars.iter().map(|v| v.start).collect();
+        let mut part = AccelParams::adxl202e_datasheet();
+        part.temperature_offset_k = 10.0;
+        let set = sensor_parameters(&part);
+        for (name, x) in &set {
+            let v = vars.iter().find(|v| &v.name == name).expect("a table name");
+            values[v.vr as usize] = Scalar::Real(*x);
+        }
+        assert_eq!(accel_params(&values, &vrs), part);
+        assert_ne!(accel_params(&vars.iter().map(|v| v.start).collect::<Vec<_>>(), &vrs), part);
+        assert!(set.iter().all(|(n, _)| n.starts_with("sensor.")) && set.len() == 4 * 6 + 12 + 10);
     }
 }
