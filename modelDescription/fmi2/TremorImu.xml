@@ -100,19 +100,19 @@
       <Real unit="m/s2" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- 5 -->
-    <ScalarVariable name="body.attitude_wb.w" valueReference="4" description="True attitude q_WB (body to world), normalised by the FMU; zero is an error; held constant (zero-order hold) over each communication step, scalar part w w" causality="input" variability="continuous">
+    <ScalarVariable name="body.attitude_wb.w" valueReference="4" description="True attitude q_WB (body to world), normalised by the FMU; the zero quaternion holds the last valid attitude through a step (Warning; an error at initialisation); held constant (zero-order hold) over each communication step, scalar part w w" causality="input" variability="continuous">
       <Real unit="1" min="-1000000.0" max="1000000.0" start="1.0"/>
     </ScalarVariable>
     <!-- 6 -->
-    <ScalarVariable name="body.attitude_wb.x" valueReference="5" description="True attitude q_WB (body to world), normalised by the FMU; zero is an error; held constant (zero-order hold) over each communication step, vector part x" causality="input" variability="continuous">
+    <ScalarVariable name="body.attitude_wb.x" valueReference="5" description="True attitude q_WB (body to world), normalised by the FMU; the zero quaternion holds the last valid attitude through a step (Warning; an error at initialisation); held constant (zero-order hold) over each communication step, vector part x" causality="input" variability="continuous">
       <Real unit="1" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- 7 -->
-    <ScalarVariable name="body.attitude_wb.y" valueReference="6" description="True attitude q_WB (body to world), normalised by the FMU; zero is an error; held constant (zero-order hold) over each communication step, vector part y" causality="input" variability="continuous">
+    <ScalarVariable name="body.attitude_wb.y" valueReference="6" description="True attitude q_WB (body to world), normalised by the FMU; the zero quaternion holds the last valid attitude through a step (Warning; an error at initialisation); held constant (zero-order hold) over each communication step, vector part y" causality="input" variability="continuous">
       <Real unit="1" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- 8 -->
-    <ScalarVariable name="body.attitude_wb.z" valueReference="7" description="True attitude q_WB (body to world), normalised by the FMU; zero is an error; held constant (zero-order hold) over each communication step, vector part z" causality="input" variability="continuous">
+    <ScalarVariable name="body.attitude_wb.z" valueReference="7" description="True attitude q_WB (body to world), normalised by the FMU; the zero quaternion holds the last valid attitude through a step (Warning; an error at initialisation); held constant (zero-order hold) over each communication step, vector part z" causality="input" variability="continuous">
       <Real unit="1" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- 9 -->

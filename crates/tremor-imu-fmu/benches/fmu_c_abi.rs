@@ -26,7 +26,6 @@ use std::hint::black_box;
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
 use tremor_imu::Channel;
-use tremor_imu::sensor::{AccelParams, Effects};
 
 use common::OK;
 
@@ -46,27 +45,10 @@ fn fmu_path(fmi: u8, model: &str) -> PathBuf {
     p
 }
 
-/// A parameter value set before initialisation.
-#[derive(Clone, Copy)]
-enum Param {
-    Real(f64),
-    Enum(i64),
-}
-
-/// The datasheet sensor preset with a 10 K temperature offset, as FMU parameters.
-fn all_effects_parameters() -> Vec<(String, Param)> {
-    let mut p = AccelParams::adxl202e_datasheet();
-    p.temperature_offset_k = 10.0;
-    assert_eq!(p.active_effects(), Effects::all());
-    tremor_imu_fmu::models::tremor_imu::sensor_parameters(&p)
-        .into_iter()
-        .map(|(n, x)| (n, Param::Real(x)))
-        .collect()
-}
-
 #[path = "../tests/common/mod.rs"]
 mod common;
 use common::Binding as Api;
+use common::params::{Param, all_effects as all_effects_parameters};
 
 /// A loaded FMU. Names, value references and the token come from the FMU's own
 /// modelDescription.xml, as an importer would take them.

@@ -7,10 +7,11 @@ Step semantics found (h = T = 1 ms, 2 s runs):
   parallel from the same communication point (Jacobi). A connection therefore delays by one
   step: the estimator's sample k uses TremorImu's readings of sample k - 1, TremorImu's sample k
   the motion of sample k - 1; the estimate lags the truth by 2 samples.
-- FMPy 0.3.32 (`fmpy.ssp.simulation.simulate_ssp`): no propagation in Initialization Mode and
-  every connected input set to 0.0 before the first step (not the connected output, not the
-  start value); its SSD parameter bindings are not applied. TremorImu rejects the zero attitude
-  quaternion of that first step.
+- FMPy 0.3.32 (`fmpy.ssp.simulation.simulate_ssp`): Jacobi too, but no propagation in
+  Initialization Mode and every connected input set to 0.0 before the first step (not the
+  connected output, not the start value); its SSD parameter bindings are not applied (passed
+  here as its `parameter_set`). TremorImu holds its last valid attitude through the zero
+  quaternion of that first step (Warning); the estimator's first step takes zero readings.
 
 The chained estimator is checked bit for bit against the estimator FMU run alone (FMPy
 `simulate_fmu`) on TremorImu's readings with the master's delay, and its tremor-band output
@@ -293,30 +294,67 @@ def test_ecos_and_libcosim_agree_bit_for_bit():
             assert same_bits(a[k], b[k]), k
 
 
-def test_fmpy_ssp_master_starts_inputs_at_zero_and_tremor_imu_rejects_the_zero_attitude():
-    """FMPy's SSP master sets every connected input to 0.0 before the first step: TremorImu's
-    attitude input becomes the zero quaternion, which it rejects (Error at t = 0). When FMPy
-    propagates outputs (or starts from the start values) this test fails and the chain check
-    of the other masters applies."""
+def run_fmpy(noise=True):
+    """FMPy's SSP master on the FMI 2.0 system: rows 0..STEPS (row 0, at t = 0, is not recorded
+    by FMPy and is NaN here), the wall time per system step, and the readings each component
+    was given in each step. FMPy does not apply the SSD's parameter bindings itself: they are
+    passed as its `parameter_set` (names prefixed with the element name)."""
     from fmpy.ssp.simulation import simulate_ssp
-    from fmpy.fmi1 import FMICallException
+    from fmpy.ssp.ssd import Parameter, ParameterSet
 
-    messages = []
+    params = [Parameter(name=f"estimator.{n}", type="Real", value=v) for n, v in ssd_parameters(2).items()]
+    params.append(Parameter(name="imu.sensor.noise_enabled", type="Boolean", value=1.0 if noise else 0.0))
+    t0 = time.perf_counter()
+    result = simulate_ssp(str(ssp_path(2)), stop_time=STEPS * H, step_size=H, parameter_set=ParameterSet(parameters=params))
+    per_step = (time.perf_counter() - t0) / STEPS
+    # One row after each step; FMPy advances `time += step_size`, whose rounding (2000 x 1e-3 sums
+    # to 1.99999999999989) gives one step more than stop_time / step_size: keep the first STEPS.
+    assert len(result) in (STEPS, STEPS + 1), len(result)
+    result = result[:STEPS]
+    rows = {}
+    for (e, n) in [(e, n) for e, ns in recorded(2).items() for n in ns]:
+        rows[(e, n)] = np.concatenate([[np.nan], result[f"{e}.{n}"]])
+    return rows, per_step
+
+
+def test_fmpy_ssp():
+    """FMPy 0.3.32's SSP master (Jacobi, like ecos and libcosim, but nothing is propagated in
+    Initialization Mode and every connected input is 0.0 in the first step): TremorImu holds its
+    start attitude through that zero quaternion (Warning) and the system runs its 2 s. The chained
+    estimator equals the estimator FMU stepped alone on the readings it was given: zeros in the
+    step from t = 0, then TremorImu's readings one step late."""
     import fmpy.fmi2 as f2
 
-    original = f2.FMU2Slave.doStep
-
-    def logged(self, *a, **k):
-        try:
-            return original(self, *a, **k)
-        except FMICallException:
-            messages.append(self.instanceName)
-            raise
-
-    f2.FMU2Slave.doStep = logged
-    try:
-        with pytest.raises(FMICallException, match="fmi2DoStep failed"):
-            simulate_ssp(str(ssp_path(2)), stop_time=STEPS * H, step_size=H)
-    finally:
-        f2.FMU2Slave.doStep = original
-    assert messages == ["imu"]
+    for noise, limit in [(True, NOISE_FLOOR_RMS_M), (False, TREMOR_RMS_LIMIT_M)]:
+        rows, per_step = run_fmpy(noise)
+        print(f"FMPy FMI 2 (noise {noise}): {per_step * 1e6:.1f} us per system step (3 FMUs)")
+        for n in READINGS:
+            seen = rows[("estimator", n)]
+            assert same_bits(seen[1:], rows[("imu", n)][1:]), n  # copied after every step
+        # The estimator FMU alone, stepped as FMPy steps it: start values in initialisation, then
+        # the inputs of each step set before it.
+        md = read_model_description(str(DIST / "fmi2" / "TremorImuEstimator.fmu"))
+        vr = {v.name: v.valueReference for v in md.modelVariables}
+        unzip = fmpy.extract(str(DIST / "fmi2" / "TremorImuEstimator.fmu"))
+        fmu = f2.FMU2Slave(
+            guid=md.guid, unzipDirectory=unzip, modelIdentifier=md.coSimulation.modelIdentifier, instanceName="alone"
+        )
+        fmu.instantiate()
+        fmu.setupExperiment(startTime=0.0)
+        params = ssd_parameters(2)
+        fmu.setReal([vr[n] for n in params], list(params.values()))
+        fmu.enterInitializationMode()
+        fmu.exitInitializationMode()
+        names = estimate_names(2)
+        alone = {n: [np.nan] for n in names}
+        for k in range(STEPS):
+            given = [0.0] * 6 if k == 0 else [rows[("imu", n)][k] for n in READINGS]
+            fmu.setReal([vr[n] for n in READINGS], given)
+            fmu.doStep(currentCommunicationPoint=k * H, communicationStepSize=H)
+            for n, x in zip(names, fmu.getReal([vr[n] for n in names])):
+                alone[n].append(x)
+        fmu.terminate()
+        fmu.freeInstance()
+        for n in names:
+            assert same_bits(rows[("estimator", n)][1:], alone[n][1:]), n
+        check_tremor_band(rows, 2, limit)

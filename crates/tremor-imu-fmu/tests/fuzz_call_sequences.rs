@@ -13,6 +13,7 @@
 
 mod common;
 
+use common::instantiate::{self, Args};
 use common::{init_log, push, take_log};
 use fmi_sys::{fmi2 as s2, fmi3 as s3};
 use proptest::prelude::*;
@@ -618,20 +619,14 @@ fn instantiate(
                     log,
                 )
             } else {
-                f3::fmi3InstantiateCoSimulation(
+                let a = Args {
                     name,
-                    tok_p,
-                    c"".as_ptr(),
-                    false,
+                    token: tok_p,
+                    resource: c"",
                     logging_on,
                     event_mode,
-                    false,
-                    std::ptr::null(),
-                    0,
-                    std::ptr::null_mut(),
-                    log,
-                    None,
-                )
+                };
+                instantiate::cs3(f3::fmi3InstantiateCoSimulation, a, log)
             }
         } else {
             let ty = if me {

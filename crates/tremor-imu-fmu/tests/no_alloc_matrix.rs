@@ -8,7 +8,6 @@
 
 use std::ffi::{CString, c_void};
 use tremor_imu::kinematics::{Trajectory, Tremor, ideal_readings};
-use tremor_imu::sensor::{AccelParams, Effects};
 use tremor_imu_fmu::variables::{Causality, Kind, Variable};
 use tremor_imu_fmu::{models, variables};
 
@@ -20,22 +19,9 @@ use rlib::Raw;
 mod counting_alloc;
 use counting_alloc::allocs;
 
-#[derive(Clone, Copy)]
-enum Param {
-    Real(f64),
-    Enum(i64),
-}
-
-/// The datasheet sensor preset with a 10 K temperature offset (every effect in force).
-fn all_effects() -> Vec<(String, Param)> {
-    let mut p = AccelParams::adxl202e_datasheet();
-    p.temperature_offset_k = 10.0;
-    assert_eq!(p.active_effects(), Effects::all());
-    tremor_imu_fmu::models::tremor_imu::sensor_parameters(&p)
-        .into_iter()
-        .map(|(n, x)| (n, Param::Real(x)))
-        .collect()
-}
+#[path = "common/params.rs"]
+mod params;
+use params::{Param, all_effects};
 
 struct Table {
     token: CString,

@@ -30,6 +30,11 @@ fn run(inst: &Inst, k0: u64, n: u64) -> Vec<Vec<f64>> {
         .collect()
 }
 
+/// TremorImu's attitude input, [w, x, y, z].
+fn attitude_vrs(fmu: &Fmu) -> [u32; 4] {
+    ["w", "x", "y", "z"].map(|c| fmu.vr(&format!("body.attitude_wb.{c}")))
+}
+
 fn started<'a>(fmu: &'a Fmu, name: &str, seed: u64) -> Inst<'a> {
     let inst = fmu.instantiate(name, false);
     if fmu.model == "TremorImu" {
@@ -280,13 +285,7 @@ fn bad_calls_return_an_error_with_a_message_and_leave_the_instance_usable() {
         assert_eq!(i.set_real(&[v("estimator.band_pass.lowpass")], &[40.0]), OK);
         if fmu.model == "TremorImu" {
             // A zero attitude quaternion input is an error at initialisation ...
-            let q = [
-                "body.attitude_wb.w",
-                "body.attitude_wb.x",
-                "body.attitude_wb.y",
-                "body.attitude_wb.z",
-            ]
-            .map(v);
+            let q = attitude_vrs(fmu);
             assert_eq!(i.set_real(&q, &[0.0; 4]), OK);
             assert_eq!(i.exit_init(), ERROR);
             assert_logged("not a valid attitude quaternion");
@@ -309,16 +308,12 @@ fn bad_calls_return_an_error_with_a_message_and_leave_the_instance_usable() {
         assert_eq!(i.do_step(0.0, 1e6), ERROR);
         assert_logged("more than the limit");
         if fmu.model == "TremorImu" {
-            let q = [
-                "body.attitude_wb.w",
-                "body.attitude_wb.x",
-                "body.attitude_wb.y",
-                "body.attitude_wb.z",
-            ]
-            .map(v);
-            assert_eq!(i.set_real(&q, &[0.0; 4]), OK);
+            let q = attitude_vrs(fmu);
+            // A near-zero (but not zero) quaternion is an error in a step; the zero one is held
+            // (`zero_attitude_input_in_a_step_holds_the_last_valid_attitude_with_a_warning`).
+            assert_eq!(i.set_real(&q, &[0.0, 0.0, 1e-12, 0.0]), OK);
             assert_eq!(i.do_step(0.0, 1e-3), ERROR);
-            assert_logged("input body.attitude_wb");
+            assert_logged("not a valid attitude quaternion");
             assert_eq!(i.set_real(&q, &[1.0, 0.0, 0.0, 0.0]), OK);
         }
 
@@ -416,6 +411,54 @@ fn bad_calls_return_an_error_with_a_message_and_leave_the_instance_usable() {
         assert_eq!(i.do_step(0.0, 1e-3), OK, "{:?}", take_log());
         assert_eq!(i.do_step(1e-3, 0.5e-3), OK);
     });
+}
+
+/// FMPy's SSP master writes 0.0 into every connected input before the first step: TremorImu
+/// holds the last valid attitude through such a step (Warning, logged once per step up to a
+/// limit) and takes the same samples as with that attitude as input, bit for bit.
+#[test]
+fn zero_attitude_input_in_a_step_holds_the_last_valid_attitude_with_a_warning() {
+    for fmi in [2u8, 3] {
+        let imu = Fmu::load(fmi, "TremorImu");
+        let q = attitude_vrs(&imu);
+        let tilted = [0.9659258262890683, 0.25881904510252074, 0.0, 0.0]; // 30 deg about X_W
+        let readings: Vec<u32> = ["a1x", "a1z", "a2y", "a2z", "a3x", "a3y"]
+            .map(|c| imu.vr(&format!("readings.{c}")))
+            .to_vec();
+        let in_vr = vrs(&imu.vars, &input_names("TremorImu"));
+        let [a, b] = ["held", "given"].map(|n| {
+            let i = imu.instantiate(n, true);
+            assert_eq!(i.set_seed(7), OK);
+            assert_eq!(i.enter_init(0.0), OK);
+            assert_eq!(
+                i.set_real(&in_vr, &inputs("TremorImu", 0, &mut estimator_readings())),
+                OK
+            );
+            assert_eq!(i.exit_init(), OK);
+            assert_eq!(i.set_real(&q, &tilted), OK);
+            assert_eq!(i.do_step(0.0, 1e-3), OK);
+            i
+        });
+        take_log();
+        assert_eq!(a.set_real(&q, &[0.0; 4]), OK);
+        for k in 1..4 {
+            let t = k as f64 * 1e-3;
+            assert_eq!(a.do_step(t, 1e-3), WARNING, "FMI {fmi}");
+            assert_logged("holding the last valid attitude [0.9659258262890683, 0.25881904510252074, 0, 0]");
+            assert_eq!(b.do_step(t, 1e-3), OK);
+            assert_eq!(
+                bits(&a.reals(&readings)),
+                bits(&b.reals(&readings)),
+                "FMI {fmi}, step {k}"
+            );
+        }
+        // A valid input is used again at once.
+        assert_eq!(a.set_real(&q, &[1.0, 0.0, 0.0, 0.0]), OK);
+        assert_eq!(b.set_real(&q, &[1.0, 0.0, 0.0, 0.0]), OK);
+        assert_eq!(a.do_step(4e-3, 1e-3), OK);
+        assert_eq!(b.do_step(4e-3, 1e-3), OK);
+        assert_eq!(bits(&a.reals(&readings)), bits(&b.reals(&readings)), "FMI {fmi}");
+    }
 }
 
 #[test]
@@ -536,20 +579,9 @@ fn fmi3_event_mode_when_requested() {
     let fmu = Fmu::load(3, "TremorImu");
     let Binding::V3(_, b) = &fmu.b else { unreachable!() };
     unsafe {
-        let p = b.fmi3InstantiateCoSimulation(
-            c"ev".as_ptr(),
-            fmu.token.as_ptr(),
-            c"/tmp".as_ptr(),
-            false,
-            false,
-            true,
-            false,
-            std::ptr::null(),
-            0,
-            std::ptr::null_mut(),
-            None,
-            None,
-        );
+        let mut a = instantiate::Args::new(c"ev", &fmu.token, c"/tmp", false);
+        a.event_mode = true;
+        let p = instantiate::cs3(*b.fmi3InstantiateCoSimulation.as_ref().unwrap(), a, None);
         assert!(!p.is_null());
         assert_eq!(b.fmi3EnterInitializationMode(p, false, 0.0, 0.0, false, 0.0), OK);
         assert_eq!(b.fmi3ExitInitializationMode(p), OK);

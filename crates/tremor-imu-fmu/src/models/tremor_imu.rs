@@ -2,9 +2,9 @@
 //! estimates out (sensor model of `tremor_imu::sensor` followed by the 6A estimator).
 
 use super::shared::{self, EstimateVrs, EstimatorVrs};
-use super::{Model, ModelInfo, vec3};
+use super::{Model, ModelInfo, Notice, vec3};
 use crate::variables::{Causality::*, Scalar, TableBuilder, Variable};
-use nalgebra::Vector3;
+use nalgebra::{UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
 use tremor_imu::estimator::{AllAccelerometerEstimator, EstimatorConfig, EstimatorState};
 use tremor_imu::kinematics::{BodyState, specific_forces};
@@ -331,7 +331,7 @@ fn build() -> (Vec<Variable>, Box<dyn Model>) {
             "body.attitude_wb",
             Input,
             [1.0, 0.0, 0.0, 0.0],
-            &format!("True attitude q_WB (body to world), normalised by the FMU; zero is an error{ZOH}"),
+            &format!("True attitude q_WB (body to world), normalised by the FMU; the zero quaternion holds the last valid attitude through a step (Warning; an error at initialisation){ZOH}"),
         ),
         angular_velocity: b.vec3(
             "body.angular_velocity_b",
@@ -373,7 +373,14 @@ fn build() -> (Vec<Variable>, Box<dyn Model>) {
         readings,
         estimate,
     };
-    (b.finish(), Box::new(TremorImu { vrs, run: None }))
+    (
+        b.finish(),
+        Box::new(TremorImu {
+            vrs,
+            run: None,
+            notes: Vec::new(),
+        }),
+    )
 }
 
 struct Running {
@@ -381,12 +388,20 @@ struct Running {
     sensor: AccelerometerArray,
     estimator: AllAccelerometerEstimator,
     config: EstimatorConfig,
+    /// The last valid attitude input: held through a step whose input is the zero quaternion.
+    attitude_wb: UnitQuaternion<f64>,
+    /// Zero-quaternion steps so far (saturating), for the notice limit.
+    held_steps: u32,
 }
 
 pub struct TremorImu {
     vrs: Vrs,
     run: Option<Running>,
+    notes: Vec<Notice>,
 }
+
+/// At most this many zero-attitude messages per instance (then one saying so).
+const MAX_HOLD_NOTICES: u32 = 20;
 
 /// The serialised internal state.
 #[derive(Serialize, Deserialize)]
@@ -394,12 +409,27 @@ struct Saved {
     config: EstimatorConfig,
     sensor: AccelArrayState,
     estimator: EstimatorState,
+    attitude_wb: UnitQuaternion<f64>,
+    held_steps: u32,
+}
+
+/// Whether `q` is exactly the zero quaternion: what a master writes into a connected input it
+/// has not propagated yet (FMPy's SSP master starts every connection at 0.0), not a value any
+/// attitude source produces. In a step it is held (the last valid attitude, with a Warning);
+/// at initialisation, and for every other invalid quaternion (non-finite, or |q| <= 1e-9 but
+/// not zero), it stays an Error.
+fn is_zero_quaternion(q: [f64; 4]) -> bool {
+    q.iter().all(|x| *x == 0.0)
 }
 
 impl TremorImu {
     fn body(&self, v: &[Scalar]) -> Result<BodyState, String> {
         let i = &self.vrs.input;
-        let attitude = shared::unit_quaternion(shared::read_quat(v, &i.attitude), "input body.attitude_wb")?;
+        let q = shared::read_quat(v, &i.attitude);
+        let attitude = match self.run.as_ref() {
+            Some(run) if is_zero_quaternion(q) => run.attitude_wb,
+            _ => shared::unit_quaternion(q, "input body.attitude_wb")?,
+        };
         Ok(BodyState {
             position_w_m: Vector3::zeros(),
             velocity_w_mps: Vector3::zeros(),
@@ -411,6 +441,7 @@ impl TremorImu {
     }
 
     fn build_running(&self, v: &[Scalar], config: Option<EstimatorConfig>) -> Result<Running, String> {
+        let restoring = config.is_some();
         let config = match config {
             Some(c) => c,
             None => {
@@ -428,11 +459,20 @@ impl TremorImu {
         let sensor = AccelerometerArray::new(params, config.sample_period_s, seed)
             .map_err(|e| format!("invalid parameters sensor.*: {e}"))?;
         let estimator = AllAccelerometerEstimator::new(config).map_err(|e| format!("invalid parameters: {e}"))?;
+        // The attitude input as set so far: the first one held. At initialisation there is no
+        // earlier attitude to hold, so a zero quaternion is an error here; a restored state
+        // brings its own (set by the caller).
+        let attitude_wb = match restoring {
+            true => UnitQuaternion::identity(),
+            false => shared::unit_quaternion(shared::read_quat(v, &self.vrs.input.attitude), "input body.attitude_wb")?,
+        };
         Ok(Running {
             geometry: config.geometry,
             sensor,
             estimator,
             config,
+            attitude_wb,
+            held_steps: 0,
         })
     }
 }
@@ -445,9 +485,34 @@ impl Model for TremorImu {
 
     fn step(&mut self, v: &mut [Scalar], n: u64) -> Result<(), String> {
         let body = self.body(v)?;
+        let held = is_zero_quaternion(shared::read_quat(v, &self.vrs.input.attitude));
         let Some(run) = self.run.as_mut().filter(|_| n > 0) else {
             return Ok(());
         };
+        if held {
+            run.held_steps = run.held_steps.saturating_add(1);
+            if run.held_steps <= MAX_HOLD_NOTICES {
+                let q = run.attitude_wb.quaternion();
+                self.notes.push(Notice {
+                    warning: true,
+                    text: format!(
+                        "input body.attitude_wb is the zero quaternion (a connection not yet \
+                         propagated?): holding the last valid attitude [{}, {}, {}, {}] for this step{}",
+                        q.w,
+                        q.i,
+                        q.j,
+                        q.k,
+                        if run.held_steps == MAX_HOLD_NOTICES {
+                            "; further such steps are not logged"
+                        } else {
+                            ""
+                        }
+                    ),
+                });
+            }
+        } else {
+            run.attitude_wb = body.attitude_wb;
+        }
         let f = specific_forces(&run.geometry, &body);
         let mut r = Default::default();
         for _ in 0..n {
@@ -467,6 +532,8 @@ impl Model for TremorImu {
             config: run.config,
             sensor: run.sensor.state(),
             estimator: run.estimator.state(),
+            attitude_wb: run.attitude_wb,
+            held_steps: run.held_steps,
         })
     }
 
@@ -481,12 +548,23 @@ impl Model for TremorImu {
             .set_state(&saved.sensor)
             .map_err(|e| format!("model state: {e}"))?;
         run.estimator.set_state(&saved.estimator);
+        run.attitude_wb = saved.attitude_wb;
+        run.held_steps = saved.held_steps;
         self.run = Some(run);
         Ok(())
     }
 
     fn reset(&mut self) {
         self.run = None;
+        self.notes.clear();
+    }
+
+    fn has_notices(&self) -> bool {
+        !self.notes.is_empty()
+    }
+
+    fn take_notices(&mut self) -> Vec<Notice> {
+        std::mem::take(&mut self.notes)
     }
 }
 

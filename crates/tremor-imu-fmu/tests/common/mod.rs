@@ -12,6 +12,9 @@ use std::ffi::{CStr, CString, c_char, c_void};
 use std::path::PathBuf;
 use tremor_imu_fmu::variables::Variable;
 
+pub mod instantiate;
+pub mod params;
+
 // --- log capture (thread-local: the FMU logs on the calling thread) ------------------------
 
 thread_local! {
@@ -190,31 +193,11 @@ impl Binding {
             stepFinished: None,
             componentEnvironment: std::ptr::null_mut(),
         });
+        let a = instantiate::Args::new(name, token, c"/tmp", logging_on);
         let ptr = unsafe {
             match self {
-                Binding::V2(_, b) => b.fmi2Instantiate(
-                    name.as_ptr(),
-                    fmi2::fmi2Type_fmi2CoSimulation,
-                    token.as_ptr(),
-                    c"file:///tmp".as_ptr(),
-                    &*callbacks,
-                    0,
-                    logging_on as i32,
-                ),
-                Binding::V3(_, b) => b.fmi3InstantiateCoSimulation(
-                    name.as_ptr(),
-                    token.as_ptr(),
-                    c"/tmp".as_ptr(),
-                    false,
-                    logging_on,
-                    false,
-                    false,
-                    std::ptr::null(),
-                    0,
-                    std::ptr::null_mut(),
-                    log3,
-                    None,
-                ),
+                Binding::V2(_, b) => instantiate::cs2(*b.fmi2Instantiate.as_ref().unwrap(), a, &*callbacks),
+                Binding::V3(_, b) => instantiate::cs3(*b.fmi3InstantiateCoSimulation.as_ref().unwrap(), a, log3),
             }
         };
         (ptr, callbacks)

@@ -10,6 +10,9 @@ use tremor_imu_fmu::ffi::fmi2::{fmi2CallbackFunctions, fmi2CallbackLogger};
 use tremor_imu_fmu::ffi::fmi3::fmi3LogMessageCallback;
 use tremor_imu_fmu::{fmi2, fmi3};
 
+#[path = "instantiate.rs"]
+pub mod instantiate;
+
 /// A co-simulation instance of one FMI version; freed on drop.
 pub struct Raw {
     pub fmi: u8,
@@ -28,24 +31,11 @@ impl Raw {
             stepFinished: None,
             componentEnvironment: std::ptr::null_mut(),
         });
+        let a = instantiate::Args::new(name, token, c"", false);
         let ptr = unsafe {
-            if fmi == 2 {
-                fmi2::fmi2Instantiate(name.as_ptr(), 1, token.as_ptr(), c"".as_ptr(), &*cb, 0, 0)
-            } else {
-                fmi3::fmi3InstantiateCoSimulation(
-                    name.as_ptr(),
-                    token.as_ptr(),
-                    c"".as_ptr(),
-                    false,
-                    false,
-                    false,
-                    false,
-                    std::ptr::null(),
-                    0,
-                    std::ptr::null_mut(),
-                    log3,
-                    None,
-                )
+            match fmi {
+                2 => instantiate::cs2(fmi2::fmi2Instantiate, a, &*cb),
+                _ => instantiate::cs3(fmi3::fmi3InstantiateCoSimulation, a, log3),
             }
         };
         assert!(!ptr.is_null(), "FMI {fmi} instantiation failed");
