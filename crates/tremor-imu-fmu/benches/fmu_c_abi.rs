@@ -20,7 +20,6 @@ use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi3::import::Fmi3Import;
 use fmi::traits::FmiImport;
-use fmi_sys::fmi2;
 use std::ffi::{CString, c_void};
 use std::hint::black_box;
 use std::path::PathBuf;
@@ -48,7 +47,7 @@ fn fmu_path(fmi: u8, model: &str) -> PathBuf {
 #[path = "../tests/common/mod.rs"]
 mod common;
 use common::Binding as Api;
-use common::params::{Param, all_effects as all_effects_parameters};
+use common::params::{Param, all_effects as all_effects_parameters, inputs_of};
 
 /// A loaded FMU. Names, value references and the token come from the FMU's own
 /// modelDescription.xml, as an importer would take them.
@@ -197,7 +196,7 @@ struct Inst<'a> {
     fmu: &'a Fmu,
     ptr: *mut c_void,
     t: f64,
-    _cb: Box<fmi2::fmi2CallbackFunctions>,
+    _cb: Box<tremor_imu_fmu::ffi::fmi2::fmi2CallbackFunctions>,
 }
 
 impl Inst<'_> {
@@ -226,24 +225,6 @@ impl Drop for Inst<'_> {
     fn drop(&mut self) {
         self.fmu.api.free_instance(self.ptr)
     }
-}
-
-/// Inputs of `model` in the order of [`input_names`] for the state `s`: the true kinematics
-/// (TremorImu) or their ideal readings (TremorImuEstimator).
-fn inputs_of(model: &str, s: &tremor_imu::kinematics::BodyState) -> Vec<f64> {
-    if model == "TremorImu" {
-        let (a, q, w, al) = (
-            s.acceleration_w_mps2,
-            s.attitude_wb,
-            s.angular_velocity_b_radps,
-            s.angular_acceleration_b_radps2,
-        );
-        return vec![a.x, a.y, a.z, q.w, q.i, q.j, q.k, w.x, w.y, w.z, al.x, al.y, al.z];
-    }
-    tremor_imu::kinematics::ideal_readings(&tremor_imu::Geometry::paper_default(), s)
-        .iter()
-        .copied()
-        .collect()
 }
 
 /// Held inputs of the `do_step` benchmarks: the paper's tremor at t = 12.3 ms with the angular

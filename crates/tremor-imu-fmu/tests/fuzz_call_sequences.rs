@@ -14,12 +14,12 @@
 mod common;
 
 use common::instantiate::{self, Args};
-use common::{init_log, push, take_log};
+use common::{init_log, log3, take_log};
 use fmi_sys::{fmi2 as s2, fmi3 as s3};
 use proptest::prelude::*;
 use proptest::test_runner::{Config, FileFailurePersistence, TestCaseError, TestRunner};
 use std::cell::Cell;
-use std::ffi::{CStr, CString, c_char, c_void};
+use std::ffi::{CString, c_char, c_void};
 use tremor_imu_fmu::fmu_state::Mode;
 use tremor_imu_fmu::instance::{CATEGORIES, Instance};
 use tremor_imu_fmu::variables::{self, Causality, Kind, Scalar, Variable};
@@ -547,17 +547,6 @@ fn good_inputs(model: &str, t: f64) -> Vec<f64> {
 
 // --- calling the C ABI -----------------------------------------------------------------------
 
-unsafe extern "C" fn log3(
-    _env: *mut c_void,
-    status: s3::fmi3Status,
-    category: s3::fmi3String,
-    message: s3::fmi3String,
-) {
-    let c = unsafe { CStr::from_ptr(category) }.to_string_lossy();
-    let m = unsafe { CStr::from_ptr(message) }.to_string_lossy();
-    push(format!("[{c} {status}] {m}"));
-}
-
 fn token(model: &str) -> CString {
     let vars = common::table(model);
     CString::new(variables::instantiation_token(model, &vars)).unwrap()
@@ -674,15 +663,16 @@ fn instantiate(
     )
 }
 
+/// One counted C-ABI call, FMI 3.0 or FMI 2.0 as the instance is.
+macro_rules! call {
+    ($l:expr, $v3:expr, $v2:expr) => {{
+        count();
+        unsafe { if $l.v3 { $v3 } else { $v2 } }
+    }};
+}
+
 fn free_instance(l: &Live) {
-    count();
-    unsafe {
-        if l.v3 {
-            f3::fmi3FreeInstance(l.ptr)
-        } else {
-            f2::fmi2FreeInstance(l.ptr)
-        }
-    }
+    call!(l, f3::fmi3FreeInstance(l.ptr), f2::fmi2FreeInstance(l.ptr))
 }
 
 fn setup(l: &Live, start: f64, stop_defined: bool, stop: f64) -> u32 {
@@ -691,47 +681,27 @@ fn setup(l: &Live, start: f64, stop_defined: bool, stop: f64) -> u32 {
 }
 
 fn enter_init(l: &Live, start: f64, stop_defined: bool, stop: f64) -> u32 {
-    count();
-    unsafe {
-        if l.v3 {
-            f3::fmi3EnterInitializationMode(l.ptr, false, 0.0, start, stop_defined, stop)
-        } else {
-            f2::fmi2EnterInitializationMode(l.ptr)
-        }
-    }
+    call!(
+        l,
+        f3::fmi3EnterInitializationMode(l.ptr, false, 0.0, start, stop_defined, stop),
+        f2::fmi2EnterInitializationMode(l.ptr)
+    )
 }
 
 fn exit_init(l: &Live) -> u32 {
-    count();
-    unsafe {
-        if l.v3 {
-            f3::fmi3ExitInitializationMode(l.ptr)
-        } else {
-            f2::fmi2ExitInitializationMode(l.ptr)
-        }
-    }
+    call!(
+        l,
+        f3::fmi3ExitInitializationMode(l.ptr),
+        f2::fmi2ExitInitializationMode(l.ptr)
+    )
 }
 
 fn terminate(l: &Live) -> u32 {
-    count();
-    unsafe {
-        if l.v3 {
-            f3::fmi3Terminate(l.ptr)
-        } else {
-            f2::fmi2Terminate(l.ptr)
-        }
-    }
+    call!(l, f3::fmi3Terminate(l.ptr), f2::fmi2Terminate(l.ptr))
 }
 
 fn reset(l: &Live) -> u32 {
-    count();
-    unsafe {
-        if l.v3 {
-            f3::fmi3Reset(l.ptr)
-        } else {
-            f2::fmi2Reset(l.ptr)
-        }
-    }
+    call!(l, f3::fmi3Reset(l.ptr), f2::fmi2Reset(l.ptr))
 }
 
 fn do_step(l: &Live, t: f64, h: f64, null_out: bool) -> u32 {
@@ -786,36 +756,15 @@ fn get_real_raw(l: &Live, vrs: &[u32], out: &mut [f64], n_values: usize, null_va
 }
 
 fn get_state(l: &Live, s: &mut *mut c_void) -> u32 {
-    count();
-    unsafe {
-        if l.v3 {
-            f3::fmi3GetFMUState(l.ptr, s)
-        } else {
-            f2::fmi2GetFMUstate(l.ptr, s)
-        }
-    }
+    call!(l, f3::fmi3GetFMUState(l.ptr, s), f2::fmi2GetFMUstate(l.ptr, s))
 }
 
 fn set_state(l: &Live, s: *mut c_void) -> u32 {
-    count();
-    unsafe {
-        if l.v3 {
-            f3::fmi3SetFMUState(l.ptr, s)
-        } else {
-            f2::fmi2SetFMUstate(l.ptr, s)
-        }
-    }
+    call!(l, f3::fmi3SetFMUState(l.ptr, s), f2::fmi2SetFMUstate(l.ptr, s))
 }
 
 fn free_state(l: &Live, s: *mut *mut c_void) -> u32 {
-    count();
-    unsafe {
-        if l.v3 {
-            f3::fmi3FreeFMUState(l.ptr, s)
-        } else {
-            f2::fmi2FreeFMUstate(l.ptr, s)
-        }
-    }
+    call!(l, f3::fmi3FreeFMUState(l.ptr, s), f2::fmi2FreeFMUstate(l.ptr, s))
 }
 
 fn serialize(l: &Live, s: *mut c_void, short: bool) -> (u32, Vec<u8>) {
@@ -845,14 +794,11 @@ fn serialize(l: &Live, s: *mut c_void, short: bool) -> (u32, Vec<u8>) {
 }
 
 fn deserialize(l: &Live, bytes: &[u8], s: *mut *mut c_void) -> u32 {
-    count();
-    unsafe {
-        if l.v3 {
-            f3::fmi3DeserializeFMUState(l.ptr, bytes.as_ptr(), bytes.len(), s)
-        } else {
-            f2::fmi2DeSerializeFMUstate(l.ptr, bytes.as_ptr() as *const c_char, bytes.len(), s)
-        }
-    }
+    call!(
+        l,
+        f3::fmi3DeserializeFMUState(l.ptr, bytes.as_ptr(), bytes.len(), s),
+        f2::fmi2DeSerializeFMUstate(l.ptr, bytes.as_ptr() as *const c_char, bytes.len(), s)
+    )
 }
 
 // --- oracle of value access --------------------------------------------------------------------

@@ -7,7 +7,7 @@
 //! code as the cdylib); a per-thread counting global allocator watches.
 
 use std::ffi::{CString, c_void};
-use tremor_imu::kinematics::{Trajectory, Tremor, ideal_readings};
+use tremor_imu::kinematics::{Trajectory, Tremor};
 use tremor_imu_fmu::variables::{Causality, Kind, Variable};
 use tremor_imu_fmu::{models, variables};
 
@@ -21,7 +21,7 @@ use counting_alloc::allocs;
 
 #[path = "common/params.rs"]
 mod params;
-use params::{Param, all_effects};
+use params::{Param, all_effects, inputs_of};
 
 struct Table {
     token: CString,
@@ -58,21 +58,7 @@ fn vr(t: &Table, name: &str) -> u32 {
 
 /// Inputs at time `t` along the paper's tremor: kinematics (TremorImu) or ideal readings.
 fn inputs(model: &str, t: f64) -> Vec<f64> {
-    let s = Tremor::paper_default().state(t);
-    if model == "TremorImu" {
-        let (a, q, w, al) = (
-            s.acceleration_w_mps2,
-            s.attitude_wb,
-            s.angular_velocity_b_radps,
-            s.angular_acceleration_b_radps2,
-        );
-        vec![a.x, a.y, a.z, q.w, q.i, q.j, q.k, w.x, w.y, w.z, al.x, al.y, al.z]
-    } else {
-        ideal_readings(&tremor_imu::Geometry::paper_default(), &s)
-            .iter()
-            .copied()
-            .collect()
-    }
+    inputs_of(model, &Tremor::paper_default().state(t))
 }
 
 unsafe extern "C" fn log3(

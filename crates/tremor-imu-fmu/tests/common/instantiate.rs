@@ -6,7 +6,7 @@
 #![allow(dead_code)]
 
 use std::ffi::{CStr, c_char, c_void};
-use tremor_imu_fmu::ffi::fmi2::{fmi2Component, fmi2String, fmi2Type};
+use tremor_imu_fmu::ffi::fmi2::{fmi2CallbackFunctions, fmi2CallbackLogger, fmi2Component, fmi2String, fmi2Type};
 use tremor_imu_fmu::ffi::fmi3::{
     fmi3Boolean, fmi3Instance, fmi3InstanceEnvironment, fmi3IntermediateUpdateCallback, fmi3LogMessageCallback,
     fmi3String, fmi3ValueReference,
@@ -56,6 +56,19 @@ impl<'a> Args<'a> {
             event_mode: false,
         }
     }
+}
+
+/// FMI 2.0 callbacks with `logger` and nothing else (boxed: they must outlive the instance).
+/// The loaded FMU's binding takes fmi-sys's struct of the same layout: pass
+/// `(&*cb as *const fmi2CallbackFunctions).cast()`.
+pub fn callbacks2(logger: fmi2CallbackLogger) -> Box<fmi2CallbackFunctions> {
+    Box::new(fmi2CallbackFunctions {
+        logger,
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: std::ptr::null_mut(),
+    })
 }
 
 /// FMI 2.0 co-simulation instance (`callbacks` may be null).

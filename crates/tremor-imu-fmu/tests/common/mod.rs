@@ -15,6 +15,8 @@ use tremor_imu_fmu::variables::Variable;
 pub mod instantiate;
 pub mod params;
 
+use tremor_imu_fmu::ffi::fmi2::fmi2CallbackFunctions as Callbacks2;
+
 // --- log capture (thread-local: the FMU logs on the calling thread) ------------------------
 
 thread_local! {
@@ -185,18 +187,15 @@ impl Binding {
         token: &CStr,
         logging_on: bool,
         log3: fmi3::fmi3LogMessageCallback,
-    ) -> (*mut c_void, Box<fmi2::fmi2CallbackFunctions>) {
-        let callbacks = Box::new(fmi2::fmi2CallbackFunctions {
-            logger: Some(fmi2::logger::callback_logger_handler),
-            allocateMemory: None,
-            freeMemory: None,
-            stepFinished: None,
-            componentEnvironment: std::ptr::null_mut(),
-        });
+    ) -> (*mut c_void, Box<Callbacks2>) {
+        let callbacks = instantiate::callbacks2(Some(fmi2::logger::callback_logger_handler));
         let a = instantiate::Args::new(name, token, c"/tmp", logging_on);
         let ptr = unsafe {
             match self {
-                Binding::V2(_, b) => instantiate::cs2(*b.fmi2Instantiate.as_ref().unwrap(), a, &*callbacks),
+                Binding::V2(_, b) => {
+                    let cb: *const Callbacks2 = &*callbacks;
+                    instantiate::cs2(*b.fmi2Instantiate.as_ref().unwrap(), a, cb.cast())
+                }
                 Binding::V3(_, b) => instantiate::cs3(*b.fmi3InstantiateCoSimulation.as_ref().unwrap(), a, log3),
             }
         };
@@ -277,7 +276,7 @@ impl Binding {
 }
 
 /// FMI 3.0 logger: `[category status] message`.
-unsafe extern "C" fn log3(
+pub unsafe extern "C" fn log3(
     _env: *mut c_void,
     status: fmi3::fmi3Status,
     category: fmi3::fmi3String,
@@ -292,7 +291,7 @@ unsafe extern "C" fn log3(
 pub struct Inst<'a> {
     pub fmu: &'a Fmu,
     pub ptr: *mut c_void,
-    _callbacks: Box<fmi2::fmi2CallbackFunctions>,
+    _callbacks: Box<Callbacks2>,
 }
 
 macro_rules! dispatch {

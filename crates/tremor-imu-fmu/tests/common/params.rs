@@ -1,4 +1,4 @@
-//! Parameter sets shared by the FMU tests and the benchmark (`mod params;` with
+//! Parameter sets and input vectors shared by the FMU tests and the benchmark (`mod params;` with
 //! `#[path = "common/params.rs"]`, or through `common`).
 
 #![allow(dead_code)]
@@ -21,5 +21,23 @@ pub fn all_effects() -> Vec<(String, Param)> {
     tremor_imu_fmu::models::tremor_imu::sensor_parameters(&p)
         .into_iter()
         .map(|(n, x)| (n, Param::Real(x)))
+        .collect()
+}
+
+/// Inputs of `model` for the state `s`, in the order of the model's input table: the true
+/// kinematics (TremorImu) or their ideal readings on the paper geometry (TremorImuEstimator).
+pub fn inputs_of(model: &str, s: &tremor_imu::kinematics::BodyState) -> Vec<f64> {
+    if model == "TremorImu" {
+        let (a, q, w, al) = (
+            s.acceleration_w_mps2,
+            s.attitude_wb,
+            s.angular_velocity_b_radps,
+            s.angular_acceleration_b_radps2,
+        );
+        return vec![a.x, a.y, a.z, q.w, q.i, q.j, q.k, w.x, w.y, w.z, al.x, al.y, al.z];
+    }
+    tremor_imu::kinematics::ideal_readings(&tremor_imu::Geometry::paper_default(), s)
+        .iter()
+        .copied()
         .collect()
 }

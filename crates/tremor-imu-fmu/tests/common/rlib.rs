@@ -24,13 +24,7 @@ impl Raw {
     /// Instantiate for co-simulation; FMI 2.0 logs through `log2`, FMI 3.0 through `log3`.
     /// Panics when the FMU refuses.
     pub fn new(fmi: u8, name: &CStr, token: &CStr, log2: fmi2CallbackLogger, log3: fmi3LogMessageCallback) -> Raw {
-        let cb = Box::new(fmi2CallbackFunctions {
-            logger: log2,
-            allocateMemory: None,
-            freeMemory: None,
-            stepFinished: None,
-            componentEnvironment: std::ptr::null_mut(),
-        });
+        let cb = instantiate::callbacks2(log2);
         let a = instantiate::Args::new(name, token, c"", false);
         let ptr = unsafe {
             match fmi {
