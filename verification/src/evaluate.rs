@@ -126,7 +126,9 @@ pub fn evaluate(
     tremor(&mut cx);
     drift::drift(&mut cx);
     fmu_checks(&mut cx);
-    assemble(cx)
+    let (mut report, plots) = assemble(cx);
+    report.credibility = Some(crate::credibility::evaluate(cfg, &report));
+    (report, plots)
 }
 
 #[path = "evaluate_drift.rs"]
@@ -1766,6 +1768,7 @@ fn assemble(cx: Ctx) -> (Report, Plots) {
         checks: b.checks,
         configurations: b.configurations,
         host,
+        credibility: None,
     };
     (report, plots)
 }

@@ -6,6 +6,7 @@
 #![allow(clippy::needless_range_loop, clippy::type_complexity, clippy::too_many_arguments)]
 
 pub mod config;
+pub mod credibility;
 pub mod evaluate;
 pub mod fmi_crate;
 pub mod fmu;

@@ -136,6 +136,9 @@ pub fn markdown(r: &Report) -> String {
         }
         let _ = writeln!(s);
     }
+    if let Some(c) = &r.credibility {
+        s.push_str(&c.to_markdown());
+    }
     let _ = writeln!(
         s,
         "## Review-note decisions\n\n| Note | Topic | Decision |\n|---|---|---|"
@@ -391,6 +394,9 @@ pub fn html(r: &Report, p: &Plots) -> String {
                 &[(1.0, "1 deg"), (0.25, "0.25 deg")]
             )
         );
+    }
+    if let Some(c) = &r.credibility {
+        s.push_str(&c.to_html());
     }
     s.push_str(
         "<h2>Evidence checks</h2><table><tr><th>Check</th><th>Requirement</th><th>Passed</th><th>Detail</th></tr>",

@@ -133,6 +133,9 @@ pub struct Report {
     pub configurations: BTreeMap<String, String>,
     /// Host and timing details; redacted in the snapshots.
     pub host: BTreeMap<String, String>,
+    /// Code and calculation verification, sensitivity, discrepancy accounting (issue 16).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub credibility: Option<crate::credibility::Credibility>,
 }
 
 /// Series for the HTML plots (not part of the JSON).
@@ -250,6 +253,11 @@ impl Report {
                 "{} evidence checks failed (a figure was not computed consistently)",
                 self.summary.checks_failed
             ));
+        }
+        if let Some(c) = &self.credibility {
+            for k in c.failed_checks() {
+                out.push(format!("credibility check {} failed: {}", k.id, k.detail));
+            }
         }
         if !allow_partial {
             for q in self.requirements.iter().filter(|q| q.verdict == Verdict::NotEvaluated) {

@@ -323,3 +323,86 @@ pub fn esc(s: &str) -> String {
         .replace('>', "&gt;")
         .replace('"', "&quot;")
 }
+
+/// A tornado chart: one horizontal bar per parameter from its low-setting change to its
+/// high-setting change (`(label, low, high)`, in `xlabel` units about a baseline at 0), sorted
+/// by the larger magnitude, largest on top. Low settings blue, high settings red.
+pub fn tornado_chart(title: &str, xlabel: &str, bars: &[(String, f64, f64)]) -> String {
+    let mut rows: Vec<&(String, f64, f64)> = bars.iter().collect();
+    rows.sort_by(|a, b| b.1.abs().max(b.2.abs()).total_cmp(&a.1.abs().max(a.2.abs())));
+    let n = rows.len().max(1) as f64;
+    let (w, l, r, t, b, rh) = (720.0, 300.0, 30.0, 30.0, 40.0, 26.0);
+    let h = t + b + rh * n;
+    let pw = w - l - r;
+    let m = rows
+        .iter()
+        .flat_map(|x| [x.1.abs(), x.2.abs()])
+        .filter(|v| v.is_finite())
+        .fold(0.0, f64::max);
+    let m = if m > 0.0 { m * 1.1 } else { 1.0 };
+    let xa = Axis {
+        lo: -m,
+        hi: m,
+        log: false,
+    };
+    let px = |v: f64| l + xa.frac(v.clamp(-m, m)) * pw;
+    let mut s = String::new();
+    let _ = write!(
+        s,
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" viewBox="0 0 {w} {h}" font-family="sans-serif" font-size="11">"#
+    );
+    let _ = write!(
+        s,
+        r#"<text x="{}" y="18" text-anchor="middle" font-size="13">{}</text>"#,
+        l + pw / 2.0,
+        esc(title)
+    );
+    for v in xa.ticks() {
+        let x = px(v);
+        let _ = write!(
+            s,
+            r##"<line x1="{x:.1}" y1="{t}" x2="{x:.1}" y2="{:.1}" stroke="#ddd"/><text x="{x:.1}" y="{:.1}" text-anchor="middle">{}</text>"##,
+            h - b,
+            h - b + 14.0,
+            tick_label(v)
+        );
+    }
+    for (i, (label, lo, hi)) in rows.iter().enumerate() {
+        let y = t + rh * i as f64 + 4.0;
+        for (v, color) in [(*lo, COLORS[0]), (*hi, COLORS[1])] {
+            if !v.is_finite() {
+                continue;
+            }
+            let (x0, x1) = (px(0.0).min(px(v)), px(0.0).max(px(v)));
+            let _ = write!(
+                s,
+                r#"<rect class="tornado-bar" x="{x0:.1}" y="{y:.1}" width="{:.1}" height="{:.1}" fill="{color}" fill-opacity="0.8"/>"#,
+                (x1 - x0).max(0.5),
+                rh - 8.0
+            );
+        }
+        let _ = write!(
+            s,
+            r#"<text x="{}" y="{:.1}" text-anchor="end">{}</text>"#,
+            l - 6.0,
+            y + rh / 2.0,
+            esc(label)
+        );
+    }
+    let _ = write!(
+        s,
+        r##"<line x1="{0:.1}" y1="{t}" x2="{0:.1}" y2="{1:.1}" stroke="#000"/><rect x="{l}" y="{t}" width="{pw}" height="{2:.1}" fill="none" stroke="#333"/>"##,
+        px(0.0),
+        h - b,
+        h - b - t
+    );
+    let _ = write!(
+        s,
+        r#"<text x="{}" y="{}" text-anchor="middle">{} (blue: low setting, red: high setting)</text>"#,
+        l + pw / 2.0,
+        h - 6.0,
+        esc(xlabel)
+    );
+    s.push_str("</svg>");
+    s
+}

@@ -1,0 +1,1344 @@
+//! Discrepancy accounting (issue 16, part 6): every ratio between a value printed in the paper
+//! and the as-built value, decomposed into named factors, each reproduced numerically.
+//!
+//! # Method
+//! The per-sample figures of Table I and eq. (26) are products of independent pieces, so a
+//! printed value that differs from the as-built one is modelled as the as-built value with some
+//! of its pieces replaced ("slips"). For the 6A angle cells (as built, review note 8 and
+//! [`tremor_imu::analysis::six_a_angle_covariance_closed_form`]):
+//!
+//! `var theta_i = c_rule T^4 k_diff s^2 sum_j (P_D^-1)_ij^2 k_conv`,
+//!
+//! with `c_rule` the sum of the squared weights of the readings in the per-sample increment
+//! in units of `T^2` (as built: the trapezoid twice from a known state, readings at t and t + T
+//! noisy, weights `1/4, 1/4`, so 1/8), `k_diff = 2` (a differential reading of eq. 2 carries two
+//! channels of variance `s^2`), `k_conv = (180/pi)^2` rad^2 -> deg^2, and `P_D` of eq. (4) for the
+//! geometry. The 3G-3A displacement cell is `c_rule T^4 s^2` (one channel, no conversion).
+//!
+//! Each piece has a small set of alternatives, the usual slips: geometry (the printed vectors,
+//! which do not close, review note 1; the printed third row of P_D, note 2; the other closures),
+//! the per-sample rule (one noisy sample, `x T^2 / 2`, the rectangle rule, eq. 21 applied twice),
+//! the difference variance counted once, the degree conversion applied once or not at all, the
+//! variance (x 2 one- vs two-sided PSD, / 2 a 500 Hz bandwidth, from the 200 ug/sqrt(Hz) density
+//! with g = 9.8 or 9.81), T = 2 ms, mm against m, a standard deviation printed as a variance.
+//! [`search`] evaluates every combination (thousands) and reports the combinations with the
+//! fewest slips that reproduce the printed number(s) within their printing precision (half a
+//! unit in the last printed digit), all ties, and the best residual of every simpler
+//! combination count, so that a candidate is only named when nothing simpler fits.
+//!
+//! The factors of a matching candidate are the successive ratios of applying its slips one at a
+//! time, so their product is exactly candidate / as-built, and the residual
+//! `(printed / as built) / product = printed / candidate` is what is left unexplained.
+
+use super::{check, html_checks, html_table, md_checks, md_table, report_figure};
+use crate::report::{Check, Report, fmt};
+use nalgebra::{Matrix3, UnitQuaternion, Vector3};
+use serde::{Deserialize, Serialize};
+use tremor_imu::G0;
+use tremor_imu::analysis::{
+    DEG2_PER_RAD2, EQ26_COEFFICIENT_DEG2_MM2, eq17_as_printed, eq26_as_printed, per_sample_covariance_3g3a,
+    per_sample_covariance_6a,
+};
+use tremor_imu::estimator::{ConventionalConfig, EstimatorConfig};
+use tremor_imu::geometry::{Geometry, PAPER_D1_M, PAPER_D2_M, PAPER_D3_M, PaperClosure};
+use tremor_imu::kinematics::BodyState;
+use tremor_imu::sensor::{
+    ADXL202E_NOISE_DENSITY_MPS2_PER_RTHZ, PAPER_ACCEL_VARIANCE_MPS2_SQ, PAPER_GYRO_VARIANCE_DEG2PS2,
+};
+
+const SECTION: &str = "credibility.discrepancy";
+const T_S: f64 = tremor_imu::DEFAULT_SAMPLE_PERIOD_S;
+
+/// One named factor of a decomposition.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Factor {
+    pub name: String,
+    pub value: f64,
+}
+
+/// One row of the discrepancy table.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Entry {
+    pub id: String,
+    pub quantity: String,
+    pub unit: String,
+    pub printed: f64,
+    /// The as-built value (or, where stated in `reference`, the paper's own other value).
+    pub as_built: f64,
+    pub reference: String,
+    /// printed / as built.
+    pub ratio: f64,
+    pub factors: Vec<Factor>,
+    pub product: f64,
+    /// ratio / product: 1 when the factors explain the ratio.
+    pub residual: f64,
+    /// Half a unit in the last printed digit, relative.
+    pub precision: f64,
+    /// |residual - 1| within the printing precision.
+    pub explained: bool,
+    /// Significant digits to which the factors reproduce the printed value, -log10|residual - 1|.
+    pub digits: f64,
+    /// Other candidates that explain the ratio equally well (ties of the search), if any.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub equally_good: Vec<String>,
+}
+
+/// One candidate of a [`search`].
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Candidate {
+    pub slips: usize,
+    /// Its slips (empty: as built).
+    pub description: Vec<String>,
+    pub values: Vec<f64>,
+    /// Largest |value / printed - 1| over the targets.
+    pub residual: f64,
+    pub digits: f64,
+}
+
+/// Result of testing the candidate explanations of one printed number (or a set of printed
+/// numbers that one candidate must reproduce together).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Search {
+    pub target: String,
+    pub printed: Vec<f64>,
+    pub precision: f64,
+    pub tested: usize,
+    pub matching: usize,
+    /// The matches with the fewest slips (all ties, at most 8).
+    pub fewest_slips: Vec<Candidate>,
+    /// For each slip count below that of the matches: the candidate with the smallest residual.
+    pub best_simpler: Vec<Candidate>,
+    pub conclusion: String,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Discrepancy {
+    pub method: String,
+    pub entries: Vec<Entry>,
+    pub searches: Vec<Search>,
+    pub checks: Vec<Check>,
+}
+
+// ---- the pieces and their alternatives ---------------------------------------------------------
+
+/// Geometry of the angle cells.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Geo {
+    AsBuilt,
+    PrintedVectors,
+    PrintedVectorsPrintedRow3,
+    KeepP12P13,
+    KeepP12P23,
+}
+
+impl Geo {
+    const ALL: [Geo; 5] = [
+        Geo::AsBuilt,
+        Geo::PrintedVectors,
+        Geo::PrintedVectorsPrintedRow3,
+        Geo::KeepP12P13,
+        Geo::KeepP12P23,
+    ];
+    fn label(self) -> &'static str {
+        match self {
+            Geo::AsBuilt => "as-built geometry (P13, P23 kept, P12 = [-24, 24, 0] mm)",
+            Geo::PrintedVectors => {
+                "geometry closure: the printed vectors P12 = [-d1, d1, 0], P13, P23 (do not close, note 1)"
+            }
+            Geo::PrintedVectorsPrintedRow3 => "printed vectors and the printed third row of P_D (-p13x, note 2)",
+            Geo::KeepP12P13 => "closure keeping P12, P13",
+            Geo::KeepP12P23 => "closure keeping P12, P23",
+        }
+    }
+    fn slips(self) -> usize {
+        match self {
+            Geo::AsBuilt => 0,
+            Geo::PrintedVectorsPrintedRow3 => 2,
+            _ => 1,
+        }
+    }
+    /// `sum_j (P_D^-1)_ij^2` per row, 1/mm^2.
+    fn row_sums_per_mm2(self) -> [f64; 3] {
+        let inv_m = match self {
+            Geo::AsBuilt => *Geometry::paper_default().p_d_inv(),
+            Geo::KeepP12P13 | Geo::KeepP12P23 => {
+                let c = if self == Geo::KeepP12P13 {
+                    PaperClosure::KeepP12P13
+                } else {
+                    PaperClosure::KeepP12P23
+                };
+                *Geometry::paper(c, 0.15).expect("regular").p_d_inv()
+            }
+            Geo::PrintedVectors | Geo::PrintedVectorsPrintedRow3 => {
+                let (d1, d2, d3) = (PAPER_D1_M, PAPER_D2_M, PAPER_D3_M);
+                p_d_from_vectors(
+                    &Vector3::new(-d3, d3, d2),
+                    &Vector3::new(d3, -d3, d2),
+                    &Vector3::new(-d1, d1, 0.0),
+                    self == Geo::PrintedVectorsPrintedRow3,
+                )
+                .try_inverse()
+                .expect("regular")
+            }
+        };
+        std::array::from_fn(|r| inv_m.row(r).norm_squared() * 1e-6)
+    }
+}
+
+/// Eq. (4) from the vectors P13, P23, P12 as printed (rows `[0, p13z, -p13y]`,
+/// `[-p23z, 0, p23x]`, `[p12y, -p12x, 0]`; `printed_row3`: `-p13x` in the last row, as printed).
+fn p_d_from_vectors(p13: &Vector3<f64>, p23: &Vector3<f64>, p12: &Vector3<f64>, printed_row3: bool) -> Matrix3<f64> {
+    let mid = if printed_row3 { -p13.x } else { -p12.x };
+    Matrix3::new(0.0, p13.z, -p13.y, -p23.z, 0.0, p23.x, p12.y, mid, 0.0)
+}
+
+/// The per-sample rule: the sum of squared weights of the noisy readings, in units of T^4.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Rule {
+    TrapezoidTwoNoisy,
+    TrapezoidOneNoisy,
+    HalfTSquared,
+    Rectangle,
+    Eq21Twice,
+    Eq21TwiceWithoutQuarter,
+}
+
+impl Rule {
+    const ALL: [Rule; 6] = [
+        Rule::TrapezoidTwoNoisy,
+        Rule::TrapezoidOneNoisy,
+        Rule::HalfTSquared,
+        Rule::Rectangle,
+        Rule::Eq21Twice,
+        Rule::Eq21TwiceWithoutQuarter,
+    ];
+    fn label(self) -> &'static str {
+        match self {
+            Rule::TrapezoidTwoNoisy => {
+                "trapezoid twice from a known state, readings at t and t + T noisy (as built, note 8)"
+            }
+            Rule::TrapezoidOneNoisy => "definition: trapezoid twice, only the reading at t + T noisy",
+            Rule::HalfTSquared => "definition: one noisy sample, x T^2 / 2 (instead of the trapezoid of two)",
+            Rule::Rectangle => "definition: rectangle rule twice, one sample, x T^2",
+            Rule::Eq21Twice => "definition: eq. (21) applied twice, the two velocities taken as independent",
+            Rule::Eq21TwiceWithoutQuarter => "definition: eq. (21) twice without its 0.25 (T^2 for 0.25 T^2)",
+        }
+    }
+    fn slips(self) -> usize {
+        match self {
+            Rule::TrapezoidTwoNoisy => 0,
+            Rule::Eq21TwiceWithoutQuarter => 2,
+            _ => 1,
+        }
+    }
+    /// Sum of squared weights, T^4 units, from the weights of each rule.
+    fn coefficient(self) -> f64 {
+        let sq = |w: &[f64]| w.iter().map(|x| x * x).sum::<f64>();
+        // Eq. (21): C(x) = q T^2 (C(y[t+1]) + C(y[t])) with q = 0.25 as printed.
+        let eq21 = |q: f64, c_in: f64| q * (c_in + c_in);
+        match self {
+            // u1 = u0 + T/2 (a0 + a1), d = T u0 + T/2 (u0 + u1) - T u0 = T^2/4 (a0 + a1)
+            Rule::TrapezoidTwoNoisy => sq(&[0.25, 0.25]),
+            Rule::TrapezoidOneNoisy => sq(&[0.25]),
+            Rule::HalfTSquared => sq(&[0.5]),
+            Rule::Rectangle => sq(&[1.0]),
+            Rule::Eq21Twice => eq21(0.25, eq21(0.25, 1.0)),
+            Rule::Eq21TwiceWithoutQuarter => eq21(1.0, eq21(1.0, 1.0)),
+        }
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Diff {
+    TwoChannels,
+    OneChannel,
+}
+
+impl Diff {
+    const ALL: [Diff; 2] = [Diff::TwoChannels, Diff::OneChannel];
+    fn factor(self) -> f64 {
+        match self {
+            Diff::TwoChannels => 2.0,
+            Diff::OneChannel => 1.0,
+        }
+    }
+    fn label(self) -> &'static str {
+        match self {
+            Diff::TwoChannels => "differential reading: variance of two channels",
+            Diff::OneChannel => "definition: the differential reading's variance counted as one channel's",
+        }
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Conv {
+    DegSquared,
+    DegOnce,
+    Radians,
+}
+
+impl Conv {
+    const ALL: [Conv; 3] = [Conv::DegSquared, Conv::DegOnce, Conv::Radians];
+    fn factor(self) -> f64 {
+        match self {
+            Conv::DegSquared => DEG2_PER_RAD2,
+            Conv::DegOnce => DEG2_PER_RAD2.sqrt(),
+            Conv::Radians => 1.0,
+        }
+    }
+    fn label(self) -> &'static str {
+        match self {
+            Conv::DegSquared => "rad^2 -> deg^2: (180/pi)^2",
+            Conv::DegOnce => "unit conversion: rad^2 -> deg^2 by 180/pi once (degrees vs radians)",
+            Conv::Radians => "unit conversion: no rad -> deg conversion",
+        }
+    }
+}
+
+/// Per-channel variance per sample.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Var {
+    Paper,
+    Double,
+    Half,
+    DensityG98,
+    DensityG981,
+}
+
+impl Var {
+    const ALL: [Var; 5] = [Var::Paper, Var::Double, Var::Half, Var::DensityG98, Var::DensityG981];
+    /// mm^2/s^4.
+    fn mm2ps4(self) -> f64 {
+        let s2 = PAPER_ACCEL_VARIANCE_MPS2_SQ * 1e6;
+        let density_g = ADXL202E_NOISE_DENSITY_MPS2_PER_RTHZ / G0;
+        let from_density = |g: f64| (density_g * g * 1e3).powi(2) / T_S;
+        match self {
+            Var::Paper => s2,
+            Var::Double => 2.0 * s2,
+            Var::Half => 0.5 * s2,
+            Var::DensityG98 => from_density(9.8),
+            Var::DensityG981 => from_density(9.81),
+        }
+    }
+    fn label(self) -> &'static str {
+        match self {
+            Var::Paper => "s^2 = 3850 mm^2/s^4",
+            Var::Double => "variance x 2 (one- vs two-sided PSD)",
+            Var::Half => "variance / 2 (500 Hz instead of 1 kHz noise bandwidth)",
+            Var::DensityG98 => "variance from 200 ug/sqrt(Hz) over 1 kHz with g = 9.8",
+            Var::DensityG981 => "variance from 200 ug/sqrt(Hz) over 1 kHz with g = 9.81",
+        }
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Period {
+    OneMs,
+    TwoMs,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Len {
+    Consistent,
+    LengthsInM,
+    AccelInM,
+}
+
+impl Len {
+    const ALL: [Len; 3] = [Len::Consistent, Len::LengthsInM, Len::AccelInM];
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Out {
+    Variance,
+    StdAsVariance,
+}
+
+/// One combination of the pieces.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+struct Choice {
+    geo: Geo,
+    rule: Rule,
+    diff: Diff,
+    conv: Conv,
+    var: Var,
+    period: Period,
+    len: Len,
+    out: Out,
+}
+
+impl Choice {
+    const AS_BUILT: Choice = Choice {
+        geo: Geo::AsBuilt,
+        rule: Rule::TrapezoidTwoNoisy,
+        diff: Diff::TwoChannels,
+        conv: Conv::DegSquared,
+        var: Var::Paper,
+        period: Period::OneMs,
+        len: Len::Consistent,
+        out: Out::Variance,
+    };
+
+    fn slips(&self) -> usize {
+        self.geo.slips()
+            + self.rule.slips()
+            + usize::from(self.diff != Diff::TwoChannels)
+            + usize::from(self.conv != Conv::DegSquared)
+            + usize::from(self.var != Var::Paper)
+            + usize::from(self.period != Period::OneMs)
+            + usize::from(self.len != Len::Consistent)
+            + usize::from(self.out != Out::Variance)
+    }
+
+    /// Its slips one at a time from the as-built choice (each with the choice after applying it).
+    fn steps(&self) -> Vec<(String, Choice)> {
+        self.steps_from(Choice::AS_BUILT)
+    }
+
+    /// The pieces in which `self` differs from `from`, applied one at a time in a fixed order.
+    fn steps_from(&self, from: Choice) -> Vec<(String, Choice)> {
+        let mut c = from;
+        let mut out = Vec::new();
+        if self.geo != c.geo {
+            c.geo = self.geo;
+            out.push((self.geo.label().to_string(), c));
+        }
+        if self.rule != c.rule {
+            c.rule = self.rule;
+            out.push((self.rule.label().to_string(), c));
+        }
+        if self.diff != c.diff {
+            c.diff = self.diff;
+            out.push((self.diff.label().to_string(), c));
+        }
+        if self.conv != c.conv {
+            c.conv = self.conv;
+            out.push((self.conv.label().to_string(), c));
+        }
+        if self.var != c.var {
+            c.var = self.var;
+            out.push((self.var.label().to_string(), c));
+        }
+        if self.period != c.period {
+            c.period = self.period;
+            out.push(("T = 2 ms (500 Hz sampling) for 1 ms".into(), c));
+        }
+        if self.len != c.len {
+            c.len = self.len;
+            let l = match self.len {
+                Len::LengthsInM => "unit conversion: lengths in m against s^2 in mm^2/s^4",
+                _ => "unit conversion: s^2 in m^2/s^4 reported in mm^2",
+            };
+            out.push((l.into(), c));
+        }
+        if self.out != c.out {
+            c.out = self.out;
+            out.push((
+                "variance vs std: a standard deviation printed as the variance".into(),
+                c,
+            ));
+        }
+        out
+    }
+
+    fn t_s(&self) -> f64 {
+        match self.period {
+            Period::OneMs => T_S,
+            Period::TwoMs => 2.0 * T_S,
+        }
+    }
+
+    fn len_factor(&self, angle: bool) -> f64 {
+        match (self.len, angle) {
+            (Len::Consistent, _) => 1.0,
+            (Len::LengthsInM, true) => 1e6,
+            (Len::LengthsInM, false) => 1.0,
+            (Len::AccelInM, _) => 1e-6,
+        }
+    }
+
+    fn output(&self, v: f64) -> f64 {
+        match self.out {
+            Out::Variance => v,
+            Out::StdAsVariance => v.sqrt(),
+        }
+    }
+
+    /// Per-sample variance of the 6A angle of row `row`, deg^2 (as built: rad^2 x (180/pi)^2).
+    fn angle(&self, row: usize) -> f64 {
+        let sum = self.geo.row_sums_per_mm2()[row];
+        let v = self.rule.coefficient()
+            * self.t_s().powi(4)
+            * self.diff.factor()
+            * self.var.mm2ps4()
+            * sum
+            * self.conv.factor()
+            * self.len_factor(true);
+        self.output(v)
+    }
+
+    /// Per-sample variance of the 3G-3A origin displacement, mm^2.
+    fn displacement(&self) -> f64 {
+        let v = self.rule.coefficient() * self.t_s().powi(4) * self.var.mm2ps4() * self.len_factor(false);
+        self.output(v)
+    }
+}
+
+/// Every combination of the pieces (`angle`: with geometry, difference and conversion).
+fn all_choices(angle: bool) -> Vec<Choice> {
+    let mut list = Vec::new();
+    let geos: &[Geo] = if angle { &Geo::ALL } else { &[Geo::AsBuilt] };
+    let diffs: &[Diff] = if angle { &Diff::ALL } else { &[Diff::TwoChannels] };
+    let convs: &[Conv] = if angle { &Conv::ALL } else { &[Conv::DegSquared] };
+    for &geo in geos {
+        for rule in Rule::ALL {
+            for &diff in diffs {
+                for &conv in convs {
+                    for var in Var::ALL {
+                        for period in [Period::OneMs, Period::TwoMs] {
+                            for &len in if angle {
+                                &Len::ALL[..]
+                            } else {
+                                &[Len::Consistent, Len::AccelInM][..]
+                            } {
+                                for out in [Out::Variance, Out::StdAsVariance] {
+                                    list.push(Choice {
+                                        geo,
+                                        rule,
+                                        diff,
+                                        conv,
+                                        var,
+                                        period,
+                                        len,
+                                        out,
+                                    });
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+    list
+}
+
+/// Number of significant digits of a printed value (shortest representation).
+pub fn printed_digits(v: f64) -> usize {
+    let s = format!("{:e}", v.abs());
+    let mant = s.split('e').next().unwrap_or("");
+    mant.chars().filter(|c| c.is_ascii_digit()).count().max(1)
+}
+
+/// Half a unit in the last printed digit, relative to the value.
+pub fn printing_precision(v: f64) -> f64 {
+    let d = printed_digits(v) as i32;
+    let e = v.abs().log10().floor() as i32;
+    0.5 * 10f64.powi(e - d + 1) / v.abs()
+}
+
+fn digits(residual: f64) -> f64 {
+    let d = (residual - 1.0).abs();
+    if d == 0.0 { 16.0 } else { (-d.log10()).min(16.0) }
+}
+
+/// Test every candidate `choices` against `printed` (evaluated by `eval`); see the module doc.
+fn search(
+    target: &str,
+    printed: &[f64],
+    choices: &[Choice],
+    eval: impl Fn(&Choice) -> Vec<f64>,
+) -> (Search, Option<Choice>) {
+    let precision = printed
+        .iter()
+        .map(|p| printing_precision(*p))
+        .fold(f64::INFINITY, f64::min);
+    let scored: Vec<(Choice, Candidate)> = choices
+        .iter()
+        .map(|c| {
+            let values = eval(c);
+            let residual = values
+                .iter()
+                .zip(printed)
+                .map(|(v, p)| (v / p - 1.0).abs())
+                .fold(0.0, f64::max);
+            let cand = Candidate {
+                slips: c.slips(),
+                description: c.steps().into_iter().map(|(l, _)| l).collect(),
+                values,
+                residual: if residual.is_finite() { residual } else { f64::INFINITY },
+                digits: digits(1.0 + residual),
+            };
+            (*c, cand)
+        })
+        .collect();
+    let matches: Vec<&(Choice, Candidate)> = scored.iter().filter(|(_, c)| c.residual <= precision).collect();
+    let min_slips = matches.iter().map(|(_, c)| c.slips).min();
+    let mut fewest: Vec<&(Choice, Candidate)> = matches
+        .iter()
+        .copied()
+        .filter(|(_, c)| Some(c.slips) == min_slips)
+        .collect();
+    fewest.sort_by(|a, b| a.1.residual.total_cmp(&b.1.residual));
+    let upto = min_slips.unwrap_or(scored.iter().map(|(_, c)| c.slips).max().unwrap_or(0) + 1);
+    let best_simpler: Vec<Candidate> = (0..upto)
+        .filter_map(|k| {
+            scored
+                .iter()
+                .filter(|(_, c)| c.slips == k)
+                .min_by(|a, b| a.1.residual.total_cmp(&b.1.residual))
+                .map(|(_, c)| c.clone())
+        })
+        .collect();
+    let conclusion = match (min_slips, fewest.first()) {
+        (Some(k), Some((_, c))) => format!(
+            "{} of {} candidates reproduce the printed value(s) within the printing precision ({}); the fewest slips is {k} ({} tie(s)); best: {} (to {:.1} digits); no candidate with fewer slips fits (best residuals by slip count: {})",
+            matches.len(),
+            scored.len(),
+            fmt(precision),
+            fewest.len(),
+            if c.description.is_empty() {
+                "as built".into()
+            } else {
+                c.description.join(" + ")
+            },
+            c.digits,
+            best_simpler
+                .iter()
+                .map(|b| format!("{}: {}", b.slips, fmt(b.residual)))
+                .collect::<Vec<_>>()
+                .join(", ")
+        ),
+        _ => format!(
+            "none of the {} candidates reproduces the printed value(s) within {}; tested: geometry, per-sample rule, difference variance, degree conversion, variance (x2, /2, g = 9.8 / 9.81), T, mm vs m, variance vs std; best residual by slip count: {}",
+            scored.len(),
+            fmt(precision),
+            best_simpler
+                .iter()
+                .map(|b| format!("{}: {}", b.slips, fmt(b.residual)))
+                .collect::<Vec<_>>()
+                .join(", ")
+        ),
+    };
+    let best_choice = fewest.first().map(|(c, _)| *c);
+    let s = Search {
+        target: target.into(),
+        printed: printed.to_vec(),
+        precision,
+        tested: scored.len(),
+        matching: matches.len(),
+        fewest_slips: fewest.iter().take(8).map(|(_, c)| c.clone()).collect(),
+        best_simpler,
+        conclusion,
+    };
+    (s, best_choice)
+}
+
+/// The factors of `choice` for `eval`: successive ratios of applying its slips one at a time.
+fn factors_of(choice: &Choice, eval: impl Fn(&Choice) -> f64) -> Vec<Factor> {
+    factors_between(&Choice::AS_BUILT, choice, eval)
+}
+
+/// The factors from `from` to `to`: successive ratios of applying their differences one at a time.
+fn factors_between(from: &Choice, to: &Choice, eval: impl Fn(&Choice) -> f64) -> Vec<Factor> {
+    let mut prev = eval(from);
+    to.steps_from(*from)
+        .into_iter()
+        .map(|(name, c)| {
+            let v = eval(&c);
+            let f = Factor { name, value: v / prev };
+            prev = v;
+            f
+        })
+        .collect()
+}
+
+fn entry(
+    id: &str,
+    quantity: &str,
+    unit: &str,
+    printed: f64,
+    as_built: f64,
+    reference: &str,
+    factors: Vec<Factor>,
+) -> Entry {
+    let ratio = printed / as_built;
+    let product: f64 = factors.iter().map(|f| f.value).product();
+    let residual = ratio / product;
+    let precision = printing_precision(printed);
+    Entry {
+        id: id.into(),
+        quantity: quantity.into(),
+        unit: unit.into(),
+        printed,
+        as_built,
+        reference: reference.into(),
+        ratio,
+        product,
+        residual,
+        precision,
+        explained: (residual - 1.0).abs() <= precision,
+        digits: digits(residual),
+        factors,
+        equally_good: Vec::new(),
+    }
+}
+
+/// `e` with the other ties of `s` listed.
+fn with_ties(mut e: Entry, s: &Search) -> Entry {
+    e.equally_good = s
+        .fewest_slips
+        .iter()
+        .skip(1)
+        .map(|c| c.description.join(" + "))
+        .collect();
+    e
+}
+
+/// `e` with the printing precision of the number actually printed (for entries whose printed
+/// value is derived from it, e.g. 1 - 99.1 %).
+fn with_precision(mut e: Entry, precision: f64) -> Entry {
+    e.precision = precision;
+    e.explained = (e.residual - 1.0).abs() <= precision;
+    e
+}
+
+/// Relative precision of `1 - r / 100` for a printed percentage `r`.
+fn reduction_precision(r: f64) -> f64 {
+    printing_precision(r) * r / (100.0 - r)
+}
+
+fn sqrt_factors(f: &[Factor]) -> Vec<Factor> {
+    f.iter()
+        .map(|x| Factor {
+            name: format!("sqrt of: {}", x.name),
+            value: x.value.sqrt(),
+        })
+        .collect()
+}
+
+fn printing_factor(name: &str, printed: f64, from_printed: f64) -> Factor {
+    Factor {
+        name: format!("printing: {name}"),
+        value: printed / from_printed,
+    }
+}
+
+fn printed_fig(report: &Report, id: &str) -> f64 {
+    report_figure(report, id).unwrap_or(f64::NAN)
+}
+
+pub fn evaluate(report: &Report) -> Discrepancy {
+    let mut checks = Vec::new();
+    let rest = BodyState::at_rest(UnitQuaternion::identity());
+    let s2 = PAPER_ACCEL_VARIANCE_MPS2_SQ;
+    let c6 = per_sample_covariance_6a(&EstimatorConfig::paper_default(), &rest, &[s2; 6]).expect("valid");
+    let c3 = per_sample_covariance_3g3a(
+        &ConventionalConfig::paper_default(),
+        &rest,
+        PAPER_GYRO_VARIANCE_DEG2PS2 / DEG2_PER_RAD2,
+        s2,
+    )
+    .expect("valid");
+    let ab_th = [
+        c6.angle_b_rad2[(0, 0)] * DEG2_PER_RAD2,
+        c6.angle_b_rad2[(2, 2)] * DEG2_PER_RAD2,
+    ];
+    let ab_d6 = [
+        c6.origin_displacement_w_m2[(0, 0)] * 1e6,
+        c6.origin_displacement_w_m2[(2, 2)] * 1e6,
+    ];
+    let ab_d3 = c3.origin_displacement_w_m2[(0, 0)] * 1e6;
+    let ab_th3 = [
+        c3.angle_b_rad2[(0, 0)] * DEG2_PER_RAD2,
+        c3.angle_b_rad2[(2, 2)] * DEG2_PER_RAD2,
+    ];
+
+    // The model reproduces the as-built covariance and the report's figures.
+    let model = [
+        Choice::AS_BUILT.angle(0),
+        Choice::AS_BUILT.angle(2),
+        Choice::AS_BUILT.displacement(),
+    ];
+    let rel = (0..3)
+        .map(|k| (model[k] / [ab_th[0], ab_th[1], ab_d3][k] - 1.0).abs())
+        .fold(0.0, f64::max);
+    checks.push(check(
+        "chk.cred.disc.model_is_as_built",
+        SECTION,
+        "The factor model with the as-built choices equals eq. (25) through the as-built estimators (theta_x, theta_z of 6A; d of 3G-3A) within 1e-9",
+        rel < 1e-9,
+        format!("max relative difference {rel:.2e}"),
+    ));
+    let rel_rep = [
+        ("t1.var.6a.theta_x.cov", ab_th[0]),
+        ("t1.var.6a.theta_z.cov", ab_th[1]),
+        ("t1.var.3g3a.d_x.cov", ab_d3),
+        ("t1.var.6a.d_x.cov", ab_d6[0]),
+        ("t1.var.6a.d_z.cov", ab_d6[1]),
+    ]
+    .iter()
+    .map(|(id, v)| report_figure(report, id).map_or(f64::NAN, |r| (r / v - 1.0).abs()))
+    .fold(0.0, f64::max);
+    checks.push(check(
+        "chk.cred.disc.as_built_is_report",
+        SECTION,
+        "The as-built values of the table are the report's covariance figures (within their 6-digit rounding, 1e-5)",
+        rel_rep < 1e-5,
+        format!("max relative difference {rel_rep:.2e}"),
+    ));
+    let own_pd = p_d_from_vectors(
+        &Geometry::paper_default().p_ij(0, 2),
+        &Geometry::paper_default().p_ij(1, 2),
+        &Geometry::paper_default().p_ij(0, 1),
+        false,
+    );
+    let pd_diff = (own_pd - Geometry::paper_default().p_d()).norm();
+    checks.push(check(
+        "chk.cred.disc.p_d",
+        SECTION,
+        "P_D built here from P13, P23, P12 equals the core library's P_D of the default geometry",
+        pd_diff < 1e-15,
+        format!("|difference| = {pd_diff:.1e} m"),
+    ));
+    // Eq. (26)'s form is the row norm of P_D^-1 of the printed vectors: sum_j (P_D^-1)_ij^2 = form / 2.
+    let (d1, d2, d3) = (PAPER_D1_M * 1e3, PAPER_D2_M * 1e3, PAPER_D3_M * 1e3);
+    let form = [
+        1.0 / (2.0 * d1 * d1) + 1.0 / (d2 * d2),
+        1.0 / (d3 * d3) + 0.5 * (d2 / (d1 * d3)).powi(2),
+    ];
+    let sums = Geo::PrintedVectors.row_sums_per_mm2();
+    let form_rel = ((sums[0] / form[0] - 0.5).abs()).max((sums[2] / form[1] - 0.5).abs()) / 0.5;
+    checks.push(check(
+        "chk.cred.disc.eq26_form",
+        SECTION,
+        "The bracket of eq. (26a) / (26b) is twice the squared row norm of P_D^-1 of the printed vectors (rows theta_x, theta_z): eq. (26) has the as-built structure at the printed geometry",
+        form_rel < 1e-12,
+        format!("relative deviation {form_rel:.1e}"),
+    ));
+
+    // ---- candidate searches.
+    let angle_choices = all_choices(true);
+    let p_th = [
+        printed_fig(report, "t1.var.6a.theta_xy.paper"),
+        printed_fig(report, "t1.var.6a.theta_z.paper"),
+    ];
+    let (s_t1, best_t1) = search(
+        "Table I, 6A, variance of theta_x,y and theta_z (together)",
+        &p_th,
+        &angle_choices,
+        |c| vec![c.angle(0), c.angle(2)],
+    );
+    let coef = EQ26_COEFFICIENT_DEG2_MM2;
+    let (s_26, best_26) = search(
+        "Eq. (26) coefficient 2.76e-8 deg^2 mm^2 (rows theta_x and theta_z together: candidate variance / bracket of eq. 26)",
+        &[coef, coef],
+        &angle_choices,
+        |c| vec![c.angle(0) / form[0], c.angle(2) / form[1]],
+    );
+    let p_d3 = printed_fig(report, "t1.var.3g3a.d.paper");
+    let (s_d, best_d) = search(
+        "Table I, 3G-3A, variance of d_x, d_y, d_z",
+        &[p_d3],
+        &all_choices(false),
+        |c| vec![c.displacement()],
+    );
+
+    // ---- entries.
+    let mut entries = Vec::new();
+    let th_names = ["theta_x, theta_y", "theta_z"];
+    let th_ids = ["T1-VAR-6A-THXY", "T1-VAR-6A-THZ"];
+    let th_rows = [0usize, 2];
+    let mut th_factors = [Vec::new(), Vec::new()];
+    for k in 0..2 {
+        let f = best_t1.map_or(Vec::new(), |c| factors_of(&c, |x| x.angle(th_rows[k])));
+        th_factors[k] = f.clone();
+        entries.push(with_ties(
+            entry(
+                th_ids[k],
+                &format!("6A var {}", th_names[k]),
+                "deg^2",
+                p_th[k],
+                ab_th[k],
+                "as built",
+                f,
+            ),
+            &s_t1,
+        ));
+    }
+    let p_std_th = [
+        printed_fig(report, "t1.std.6a.theta_xy.paper"),
+        printed_fig(report, "t1.std.6a.theta_z.paper"),
+    ];
+    for k in 0..2 {
+        let mut f = sqrt_factors(&th_factors[k]);
+        f.push(printing_factor(
+            "printed std / sqrt(printed variance)",
+            p_std_th[k],
+            p_th[k].sqrt(),
+        ));
+        entries.push(entry(
+            &th_ids[k].replace("VAR", "STD"),
+            &format!("6A std {}", th_names[k]),
+            "deg",
+            p_std_th[k],
+            ab_th[k].sqrt(),
+            "as built",
+            f,
+        ));
+    }
+    // Eq. (26): coefficient, values, and Table I / eq. (26).
+    let ab_coef = [
+        Choice {
+            geo: Geo::PrintedVectors,
+            ..Choice::AS_BUILT
+        }
+        .angle(0)
+            / form[0],
+        Choice {
+            geo: Geo::PrintedVectors,
+            ..Choice::AS_BUILT
+        }
+        .angle(2)
+            / form[1],
+    ];
+    let printed_geo = Choice {
+        geo: Geo::PrintedVectors,
+        ..Choice::AS_BUILT
+    };
+    let f26 = best_26.map_or(Vec::new(), |c| {
+        factors_between(&printed_geo, &c, |x| x.angle(0) / form[0])
+    });
+    entries.push(with_ties(
+        entry(
+            "R-EQ26-COEF (coefficient)",
+            "eq. (26) coefficient",
+            "deg^2 mm^2",
+            coef,
+            ab_coef[0],
+            "as-built variance at the printed geometry / bracket of eq. (26)",
+            f26,
+        ),
+        &s_26,
+    ));
+    let (e26xy, e26z) = eq26_as_printed(d1, d2, d3);
+    let e26 = [e26xy, e26z];
+    for k in 0..2 {
+        let f = best_26.map_or(Vec::new(), |c| factors_of(&c, |x| x.angle(th_rows[k])));
+        entries.push(with_precision(
+            entry(
+                &format!("R-EQ26-COEF (eq. 26{})", if k == 0 { "a" } else { "b" }),
+                &format!("eq. (26) as printed, var {}", th_names[k]),
+                "deg^2",
+                e26[k],
+                ab_th[k],
+                "as built",
+                f,
+            ),
+            printing_precision(coef),
+        ));
+    }
+    for k in 0..2 {
+        // Table I against eq. (26): from the eq. (26) candidate to the Table I one.
+        let f = match (best_26, best_t1) {
+            (Some(b), Some(a)) => factors_between(&b, &a, |x| x.angle(th_rows[k])),
+            _ => Vec::new(),
+        };
+        entries.push(entry(
+            &format!("R-EQ26-COEF (Table I / eq. 26, {})", th_names[k]),
+            &format!("Table I over eq. (26), var {}", th_names[k]),
+            "deg^2",
+            p_th[k],
+            e26[k],
+            "eq. (26) as printed (the paper's own value)",
+            {
+                let mut f = f;
+                f.push(printing_factor(
+                    "eq. (26) coefficient 2.76e-8 against its candidate's unrounded value",
+                    best_26.map_or(f64::NAN, |c| c.angle(th_rows[k])),
+                    e26[k],
+                ));
+                f
+            },
+        ));
+    }
+    // 3G-3A angle cells: reproduced, no factor.
+    for (k, (id, name)) in [("T1-VAR-3G3A-THXY", "theta_x, theta_y"), ("T1-VAR-3G3A-THZ", "theta_z")]
+        .iter()
+        .enumerate()
+    {
+        let p = printed_fig(
+            report,
+            if k == 0 {
+                "t1.var.3g3a.theta_xy.paper"
+            } else {
+                "t1.var.3g3a.theta_z.paper"
+            },
+        );
+        entries.push(entry(
+            id,
+            &format!("3G-3A var {name}"),
+            "deg^2",
+            p,
+            ab_th3[k],
+            "as built",
+            vec![],
+        ));
+    }
+    // 3G-3A displacement.
+    let fd = best_d.map_or(Vec::new(), |c| factors_of(&c, |x| x.displacement()));
+    entries.push(with_ties(
+        entry(
+            "T1-VAR-3G3A-D",
+            "3G-3A var d_x, d_y, d_z",
+            "mm^2",
+            p_d3,
+            ab_d3,
+            "as built",
+            fd.clone(),
+        ),
+        &s_d,
+    ));
+    let p_std_d3 = printed_fig(report, "t1.std.3g3a.d.paper");
+    let mut f = sqrt_factors(&fd);
+    f.push(printing_factor(
+        "printed std / sqrt(printed variance)",
+        p_std_d3,
+        p_d3.sqrt(),
+    ));
+    entries.push(entry(
+        "T1-STD-3G3A-D",
+        "3G-3A std d_x, d_y, d_z",
+        "mm",
+        p_std_d3,
+        ab_d3.sqrt(),
+        "as built",
+        f,
+    ));
+    // 6A displacement: eq. (17) on the printed 3G-3A cell against the as-built fusion.
+    let p_d6 = printed_fig(report, "t1.var.6a.d.paper");
+    let p_std_d6 = printed_fig(report, "t1.std.6a.d.paper");
+    let eq17_var = eq17_as_printed(1.0, 1.0).powi(2);
+    // The as-built fusion ratio is the sum of the squared weights of the fused specific force
+    // (the Jacobian of eq. 14 with the lever terms; the 3G-3A reading has weight 1).
+    let jac = crate::evaluate::fused_force_jacobian();
+    let ss = |d: usize| jac[d].iter().map(|v| v * v).sum::<f64>();
+    let jdev = ((ab_d6[0] / ab_d3) / ss(0) - 1.0)
+        .abs()
+        .max(((ab_d6[1] / ab_d3) / ss(2) - 1.0).abs());
+    // Beyond the weights, the one-step attitude error (T^2 / 4) M n tilts gravity into the
+    // horizontal specific force: relative amplitude at most g T^2 max|M| (M = P_D^-1 D), twice
+    // that in the variance (cross term), doubled again as margin.
+    let m = tremor_imu::inband::InbandModel::new(&EstimatorConfig::paper_default(), [s2; 6])
+        .expect("valid")
+        .angular_acceleration_matrix()
+        .amax();
+    let leak_tol = 4.0 * G0 * T_S * T_S * m;
+    checks.push(check(
+        "chk.cred.disc.fusion_weights",
+        SECTION,
+        "the as-built 6A / 3G-3A displacement variance ratio equals the sum of squared fusion weights of eq. (14) with its lever terms (X_B and Z_B rows), within the gravity leak of the one-step attitude error (4 g T^2 max|P_D^-1 D|)",
+        jdev < leak_tol,
+        format!(
+            "sums of squares {} (x), {} (z); relative difference {jdev:.1e}, bound {leak_tol:.1e}",
+            fmt(ss(0)),
+            fmt(ss(2))
+        ),
+    ));
+    for (k, axis) in [(0usize, "d_x, d_y"), (1, "d_z")] {
+        let fusion_ab = ab_d6[k] / ab_d3;
+        let mut f = fd.clone();
+        f.push(Factor {
+            name: format!(
+                "fusion: eq. (17)'s variance ratio 1/2 (independent estimates of one quantity) against the as-built 6A / 3G-3A ratio {} (lever-arm terms of eq. 14 from the same readings)",
+                fmt(fusion_ab)
+            ),
+            value: eq17_var / fusion_ab,
+        });
+        f.push(printing_factor(
+            "printed 6A cell / (printed 3G-3A cell / 2)",
+            p_d6,
+            p_d3 * eq17_var,
+        ));
+        entries.push(entry(
+            &format!("T1-VAR-6A-D ({axis})"),
+            &format!("6A var {axis}"),
+            "mm^2",
+            p_d6,
+            ab_d6[k],
+            "as built",
+            f.clone(),
+        ));
+        let mut fs = sqrt_factors(&f);
+        fs.push(printing_factor(
+            "printed std / sqrt(printed variance)",
+            p_std_d6,
+            p_d6.sqrt(),
+        ));
+        entries.push(entry(
+            &format!("T1-STD-6A-D ({axis})"),
+            &format!("6A std {axis}"),
+            "mm",
+            p_std_d6,
+            ab_d6[k].sqrt(),
+            "as built",
+            fs,
+        ));
+        // Eq. (17): sigma_6A / sigma_3G3A (exact: 1/sqrt(2)).
+        entries.push(with_precision(
+            entry(
+                &format!("R-EQ17 ({axis})"),
+                &format!("sigma_6A / sigma_3G3A, {axis}"),
+                "1",
+                eq17_as_printed(1.0, 1.0),
+                fusion_ab.sqrt(),
+                "as built",
+                vec![Factor {
+                    name: "sqrt of the fusion factor (eq. 17 vs the as-built lever-arm fusion)".into(),
+                    value: (eq17_var / fusion_ab).sqrt(),
+                }],
+            ),
+            1e-12,
+        ));
+    }
+    // % reductions: compare 1 - reduction = sigma_6A / sigma_3G3A.
+    let reds = [
+        (
+            "T1-RED-THXY",
+            "t1.red.theta_xy.paper",
+            ab_th[0] / ab_th3[0],
+            0usize,
+            "theta_x, theta_y",
+        ),
+        ("T1-RED-THZ", "t1.red.theta_z.paper", ab_th[1] / ab_th3[1], 1, "theta_z"),
+    ];
+    for (id, fig, var_ratio, k, name) in reds {
+        let red = printed_fig(report, fig);
+        let p = 1.0 - red / 100.0;
+        let p3 = printed_fig(
+            report,
+            if k == 0 {
+                "t1.std.3g3a.theta_xy.paper"
+            } else {
+                "t1.std.3g3a.theta_z.paper"
+            },
+        );
+        let mut f = sqrt_factors(&th_factors[k]);
+        f.push(Factor {
+            name: "3G-3A std: as built / printed".into(),
+            value: ab_th3[k].sqrt() / p3,
+        });
+        f.push(printing_factor(
+            "1 - printed % against 1 - (printed 6A std / printed 3G-3A std)",
+            p,
+            p_std_th[k] / p3,
+        ));
+        f.push(printing_factor(
+            "printed 6A std against the candidate's",
+            p_std_th[k],
+            p_th[k].sqrt(),
+        ));
+        entries.push(with_precision(
+            entry(
+                id,
+                &format!("1 - reduction (sigma_6A / sigma_3G3A), {name}"),
+                "1",
+                p,
+                var_ratio.sqrt(),
+                "as built",
+                f,
+            ),
+            reduction_precision(red),
+        ));
+    }
+    let red_d = printed_fig(report, "t1.red.d.paper");
+    let p_red_d = 1.0 - red_d / 100.0;
+    for (k, axis) in [(0usize, "d_x, d_y"), (1, "d_z")] {
+        let fusion_ab = ab_d6[k] / ab_d3;
+        entries.push(with_precision(
+            entry(
+                &format!("T1-RED-D ({axis})"),
+                &format!("1 - reduction (sigma_6A / sigma_3G3A), {axis}"),
+                "1",
+                p_red_d,
+                fusion_ab.sqrt(),
+                "as built",
+                vec![
+                    Factor {
+                        name: "sqrt of the fusion factor (eq. 17 vs the as-built lever-arm fusion)".into(),
+                        value: (eq17_var / fusion_ab).sqrt(),
+                    },
+                    printing_factor("1 - 29.3 % against 1/sqrt(2)", p_red_d, eq17_as_printed(1.0, 1.0)),
+                ],
+            ),
+            reduction_precision(red_d),
+        ));
+    }
+    let unexplained: Vec<&str> = entries.iter().filter(|e| !e.explained).map(|e| e.id.as_str()).collect();
+    let finite = entries
+        .iter()
+        .all(|e| e.printed.is_finite() && e.as_built.is_finite() && e.residual.is_finite());
+    checks.push(check(
+        "chk.cred.disc.computed",
+        SECTION,
+        "Every entry has a finite printed value (from the register), as-built value, factor product and residual (an entry the factors do not explain is a finding, listed in the detail, not a failure)",
+        finite,
+        if unexplained.is_empty() {
+            format!("{} entries, all explained within the printing precision", entries.len())
+        } else {
+            format!("{} entries; not explained within the printing precision: {}", entries.len(), unexplained.join(", "))
+        },
+    ));
+    Discrepancy {
+        method: "Each printed value is modelled as the as-built value with some of its pieces replaced (module doc of verification/src/credibility/discrepancy.rs): every combination of the alternatives is evaluated, the matches with the fewest replacements are reported with all ties, and their factors are the successive ratios of applying the replacements one at a time (product = candidate / as built; residual = printed / candidate). Explained: |residual - 1| within half a unit in the last printed digit.".into(),
+        entries,
+        searches: vec![s_t1, s_26, s_d],
+        checks,
+    }
+}
+
+fn factors_cell(e: &Entry) -> String {
+    let mut s = if e.factors.is_empty() {
+        "none".to_string()
+    } else {
+        e.factors
+            .iter()
+            .map(|f| format!("{} [{}]", f.name, fmt(f.value)))
+            .collect::<Vec<_>>()
+            .join("; ")
+    };
+    if !e.equally_good.is_empty() {
+        s.push_str(&format!(" (equally good: {})", e.equally_good.join(" | ")));
+    }
+    s
+}
+
+fn entry_rows(d: &Discrepancy) -> Vec<Vec<String>> {
+    d.entries
+        .iter()
+        .map(|e| {
+            vec![
+                e.id.clone(),
+                format!("{} {}", fmt(e.printed), e.unit),
+                format!("{} ({})", fmt(e.as_built), e.reference),
+                fmt(e.ratio),
+                factors_cell(e),
+                fmt(e.product),
+                format!("{:.6}", e.residual),
+                format!("{:.1}", e.digits),
+                if e.explained { "yes".into() } else { "NO".into() },
+            ]
+        })
+        .collect()
+}
+
+const HEADER: [&str; 9] = [
+    "Entry",
+    "Printed",
+    "As built (reference)",
+    "Printed / as built",
+    "Factors [value]",
+    "Product",
+    "Residual",
+    "Digits",
+    "Explained",
+];
+
+fn search_lines(d: &Discrepancy) -> Vec<String> {
+    d.searches
+        .iter()
+        .map(|s| {
+            let ties: Vec<String> = s
+                .fewest_slips
+                .iter()
+                .map(|c| format!("[{}] residual {}", c.description.join(" + "), fmt(c.residual)))
+                .collect();
+            format!("{}: {} Ties: {}", s.target, s.conclusion, ties.join("; "))
+        })
+        .collect()
+}
+
+pub fn markdown(d: &Discrepancy) -> String {
+    let mut s = String::from("## Discrepancy accounting\n\n");
+    s.push_str(&format!("{}\n\n", d.method));
+    s.push_str(&md_table(&HEADER, &entry_rows(d)));
+    s.push_str("\nCandidate searches:\n\n");
+    for l in search_lines(d) {
+        s.push_str(&format!("- {l}\n"));
+    }
+    s.push('\n');
+    s.push_str(&md_checks(&d.checks));
+    s.push('\n');
+    s
+}
+
+pub fn html(d: &Discrepancy) -> String {
+    use crate::svg::esc;
+    let mut s = format!("<h2>Discrepancy accounting</h2><p>{}</p>", esc(&d.method));
+    s.push_str(&html_table(&HEADER, &entry_rows(d)));
+    s.push_str("<h3>Candidate searches</h3><ul>");
+    for l in search_lines(d) {
+        s.push_str(&format!("<li>{}</li>", esc(&l)));
+    }
+    s.push_str("</ul>");
+    s.push_str(&html_checks(&d.checks));
+    s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn printing_precision_is_half_a_unit_in_the_last_digit() {
+        assert_eq!(printed_digits(7.44e-11), 3);
+        assert_eq!(printed_digits(7.7e-9), 2);
+        assert_eq!(printed_digits(1e-6), 1);
+        assert!((printing_precision(7.44e-11) - 0.005 / 7.44).abs() < 1e-12);
+        assert!((printing_precision(1e-6) - 0.5).abs() < 1e-12);
+    }
+
+    #[test]
+    fn as_built_choice_is_the_closed_form_of_the_estimator() {
+        let g = Geometry::paper_default();
+        let c = tremor_imu::analysis::six_a_angle_covariance_closed_form(&g, &[PAPER_ACCEL_VARIANCE_MPS2_SQ; 6], T_S);
+        assert!((Choice::AS_BUILT.angle(0) / (c[(0, 0)] * DEG2_PER_RAD2) - 1.0).abs() < 1e-12);
+        assert!((Choice::AS_BUILT.angle(2) / (c[(2, 2)] * DEG2_PER_RAD2) - 1.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn search_finds_a_planted_slip_and_rejects_an_unreachable_value() {
+        let planted = Choice {
+            conv: Conv::DegOnce,
+            ..Choice::AS_BUILT
+        };
+        let target = [planted.angle(0), planted.angle(2)];
+        let (s, best) = search("planted", &target, &all_choices(true), |c| vec![c.angle(0), c.angle(2)]);
+        assert_eq!(best, Some(planted));
+        assert_eq!(s.fewest_slips[0].slips, 1);
+        // A value no combination reaches (an odd factor 3.7) is reported as not found, with
+        // the best residuals of every slip count.
+        let (s, best) = search(
+            "unreachable",
+            &[3.7 * target[0], 3.7 * target[1]],
+            &all_choices(true),
+            |c| vec![c.angle(0), c.angle(2)],
+        );
+        assert!(best.is_none() && s.matching == 0 && s.conclusion.starts_with("none of the"));
+        assert!(!s.best_simpler.is_empty());
+    }
+
+    #[test]
+    fn factors_multiply_to_the_candidate() {
+        let c = Choice {
+            geo: Geo::PrintedVectors,
+            rule: Rule::HalfTSquared,
+            conv: Conv::DegOnce,
+            ..Choice::AS_BUILT
+        };
+        let f = factors_of(&c, |x| x.angle(0));
+        let p: f64 = f.iter().map(|x| x.value).product();
+        assert!((p - c.angle(0) / Choice::AS_BUILT.angle(0)).abs() < 1e-12 * p);
+        assert_eq!(f.len(), 3);
+    }
+}
