@@ -127,7 +127,11 @@ pub fn evaluate(
     drift::drift(&mut cx);
     fmu_checks(&mut cx);
     let (mut report, plots) = assemble(cx);
+    let start = std::time::Instant::now();
     report.credibility = Some(crate::credibility::evaluate(cfg, &report));
+    report
+        .host
+        .insert("credibility_s".into(), format!("{:.1}", start.elapsed().as_secs_f64()));
     (report, plots)
 }
 

@@ -760,13 +760,15 @@ pub fn evaluate(report: &Report) -> Discrepancy {
         Choice::AS_BUILT.angle(2),
         Choice::AS_BUILT.displacement(),
     ];
+    // d_z of the 3G-3A design: no gyro-noise gravity leak (d_x, d_y carry 4e-6 of it).
+    let ab_d3z = c3.origin_displacement_w_m2[(2, 2)] * 1e6;
     let rel = (0..3)
-        .map(|k| (model[k] / [ab_th[0], ab_th[1], ab_d3][k] - 1.0).abs())
+        .map(|k| (model[k] / [ab_th[0], ab_th[1], ab_d3z][k] - 1.0).abs())
         .fold(0.0, f64::max);
     checks.push(check(
         "chk.cred.disc.model_is_as_built",
         SECTION,
-        "The factor model with the as-built choices equals eq. (25) through the as-built estimators (theta_x, theta_z of 6A; d of 3G-3A) within 1e-9",
+        "The factor model with the as-built choices equals eq. (25) through the as-built estimators (theta_x, theta_z of 6A; d_z of 3G-3A, which has no gravity leak of the gyro noise) within 1e-9",
         rel < 1e-9,
         format!("max relative difference {rel:.2e}"),
     ));

@@ -282,7 +282,8 @@ pub fn evaluate(report: &Report) -> Sensitivity {
             "rad/s^2".into(),
         ),
         (
-            "open-loop attitude error after 1 s, alpha t^2 / 2".into(),
+            "open-loop attitude error after 1 s, alpha t^2 / 2 (first order, paper estimator without drift bounding)"
+                .into(),
             0.5 * alpha,
             "rad".into(),
         ),
