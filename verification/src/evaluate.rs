@@ -126,7 +126,13 @@ pub fn evaluate(
     tremor(&mut cx);
     drift::drift(&mut cx);
     fmu_checks(&mut cx);
-    assemble(cx)
+    let (mut report, plots) = assemble(cx);
+    let start = std::time::Instant::now();
+    report.credibility = Some(crate::credibility::evaluate(cfg, &report));
+    report
+        .host
+        .insert("credibility_s".into(), format!("{:.1}", start.elapsed().as_secs_f64()));
+    (report, plots)
 }
 
 #[path = "evaluate_drift.rs"]
@@ -1766,6 +1772,7 @@ fn assemble(cx: Ctx) -> (Report, Plots) {
         checks: b.checks,
         configurations: b.configurations,
         host,
+        credibility: None,
     };
     (report, plots)
 }
