@@ -9,10 +9,13 @@ use std::process::Command;
 /// tests) pulls in. xtask itself and the FMU library build without it.
 /// `python3-venv` for the venv (Debian's python3 has no `ensurepip` without it).
 /// `libtbb12` for ecos (`ecospy`, a master of the system tests).
+/// `chromium` for the report: the verify binary prints `report.pdf` with headless Chromium and
+/// the verification tests measure the rendered HTML in it.
 const APT_PACKAGES: &[(&str, Probe)] = &[
     ("libclang-dev", libclang_found),
     ("python3-venv", ensurepip_found),
     ("libtbb12", libtbb_found),
+    ("chromium", chromium_found),
 ];
 
 /// Whether what a Debian package provides is present (installed by other means, or another
@@ -98,6 +101,17 @@ pub fn libclang_found() -> bool {
 /// Whether the host python can create a venv with pip (`import ensurepip`).
 fn libtbb_found() -> bool {
     !shared_libs(Path::new("/usr/lib/x86_64-linux-gnu"), "libtbb.so.12").is_empty()
+}
+
+/// Whether a Chromium is there: `TREMOR_CHROMIUM`, or `chromium` / `chromium-browser` on `PATH`
+/// (the lookup of `verification::browser`).
+fn chromium_found() -> bool {
+    if let Some(p) = std::env::var_os("TREMOR_CHROMIUM") {
+        return Path::new(&p).is_file();
+    }
+    std::env::var_os("PATH").is_some_and(|path| {
+        std::env::split_paths(&path).any(|d| d.join("chromium").is_file() || d.join("chromium-browser").is_file())
+    })
 }
 
 fn ensurepip_found() -> bool {
