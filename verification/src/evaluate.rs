@@ -1748,6 +1748,7 @@ fn assemble(cx: Ctx) -> (Report, Plots) {
     host.insert("threads".into(), rayon::current_num_threads().to_string());
     let report = Report {
         title: "TremorIMU verification report".into(),
+        identification: Default::default(),
         run: cfg.name.clone(),
         paper: reg.meta.paper.clone(),
         per_sample_definition: reg.meta.per_sample_definition.clone(),
@@ -1759,7 +1760,9 @@ fn assemble(cx: Ctx) -> (Report, Plots) {
             "Evidence checks compare against 99.9 % intervals so that chance failures across all checks stay rare; each figure shows its 95 % interval.".into(),
             format!("Values are rounded to {} significant digits.", crate::report::SIG_DIGITS),
         ],
+        context: crate::context::load().unwrap_or_else(crate::context::ContextOfUse::unavailable),
         summary,
+        comparison: None,
         decisions: reg.decisions.clone(),
         requirements,
         figures: b.figures,

@@ -85,7 +85,8 @@ pub fn built_fmus(root: &Path, model: &str) -> Vec<(String, PathBuf)> {
         .collect()
 }
 
-fn python(root: &Path) -> PathBuf {
+/// The venv's python of the FMPy runs (`TREMOR_PYTHON`, else `.venv/bin/python`).
+pub fn python(root: &Path) -> PathBuf {
     std::env::var_os("TREMOR_PYTHON")
         .map(PathBuf::from)
         .unwrap_or_else(|| root.join(".venv").join("bin").join("python"))

@@ -5,11 +5,15 @@
 // Numeric code indexes axes by number; plot series are plain tuples.
 #![allow(clippy::needless_range_loop, clippy::type_complexity, clippy::too_many_arguments)]
 
+pub mod browser;
+pub mod compare;
 pub mod config;
+pub mod context;
 pub mod evaluate;
 pub mod fmi_crate;
 pub mod fmu;
 pub mod fmu_jobs;
+pub mod identification;
 pub mod reference;
 pub mod register;
 pub mod render;
@@ -17,6 +21,7 @@ pub mod report;
 pub mod scenario;
 pub mod signal;
 pub mod stats;
+pub mod summary;
 pub mod svg;
 pub mod verdict;
 

@@ -1,7 +1,8 @@
 //! Markdown and HTML renderings of a [`Report`].
 
 use crate::report::{Figure, Plots, Report, RequirementResult, Verdict, fmt};
-use crate::svg::{Axis, Series, bar_chart_log, esc, line_chart};
+use crate::summary::plot_figure;
+use crate::svg::esc;
 use std::fmt::Write;
 
 fn fig_value(f: &Figure) -> String {
@@ -13,7 +14,7 @@ fn fig_value(f: &Figure) -> String {
 
 /// The criteria a verdict was decided on and the missing evidence, one line each (Markdown and
 /// HTML alike).
-fn decision_lines(q: &RequirementResult) -> Vec<String> {
+pub(crate) fn decision_lines(q: &RequirementResult) -> Vec<String> {
     let mut out: Vec<String> = q
         .criteria
         .iter()
@@ -91,6 +92,7 @@ fn table1_rows(r: &Report) -> Vec<[String; 7]> {
 pub fn markdown(r: &Report) -> String {
     let mut s = String::new();
     let _ = writeln!(s, "# {} ({} configuration)\n", r.title, r.run);
+    s.push_str(&crate::summary::sections_markdown(r));
     let _ = writeln!(s, "Paper: {}.\n", r.paper);
     let _ = writeln!(s, "Per-sample definition: {}\n", r.per_sample_definition);
     let _ = writeln!(s, "Verdicts: {}\n", r.verdict_meaning);
@@ -192,14 +194,17 @@ pub fn html(r: &Report, p: &Plots) -> String {
     let mut s = String::new();
     let _ = write!(
         s,
-        "<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>{}</title><style>body{{font-family:sans-serif;max-width:1100px;margin:auto;padding:1em}}table{{border-collapse:collapse;font-size:12px}}td,th{{border:1px solid #ccc;padding:3px 6px;vertical-align:top}}.met{{color:#176a1a}}.not_met{{color:#b00;font-weight:bold}}.not_evaluated{{color:#777}}figure{{margin:1em 0}}</style></head><body>",
-        esc(&r.title)
+        "<!DOCTYPE html><html><head><meta charset=\"utf-8\"><meta name=\"viewport\" content=\"width=device-width\"><title>{}</title><style>{}</style></head><body>",
+        esc(&r.title),
+        crate::summary::STYLE
     );
     let _ = write!(
         s,
-        "<h1>{} ({} configuration)</h1><p>{}</p><p><b>Per-sample definition:</b> {}</p>",
+        "<h1>{} ({} configuration)</h1>{}{}<section id=\"evidence\"><h2>Evidence</h2><p>{}</p><p><b>Per-sample definition:</b> {}</p>",
         esc(&r.title),
         esc(&r.run),
+        crate::summary::toc(r),
+        crate::summary::sections_html(r, p),
         esc(&r.paper),
         esc(&r.per_sample_definition)
     );
@@ -220,7 +225,8 @@ pub fn html(r: &Report, p: &Plots) -> String {
             .unwrap_or_default();
         let _ = write!(
             s,
-            "<tr><td>{}</td><td>{}<br><small>§{} {}: “{}”</small></td><td class=\"{class}\">{}</td><td><ul>",
+            "<tr id=\"{}\"><td>{}</td><td>{}<br><small>§{} {}: “{}”</small></td><td class=\"{class}\">{}</td><td><ul>",
+            crate::summary::req_anchor(&q.id),
             esc(&q.id),
             esc(&q.title),
             esc(&q.source.section),
@@ -237,23 +243,7 @@ pub fn html(r: &Report, p: &Plots) -> String {
         s.push_str("</ul></td></tr>");
     }
     s.push_str("</table><h2>Table I comparison</h2>");
-    let groups: Vec<(String, Vec<f64>, Option<(f64, f64)>)> = p
-        .table1
-        .iter()
-        .map(|(l, pa, cv, mc, lo, hi)| (l.clone(), vec![*pa, *cv, *mc], Some((*lo, *hi))))
-        .collect();
-    if !groups.is_empty() {
-        let _ = write!(
-            s,
-            "<figure>{}</figure>",
-            bar_chart_log(
-                "Table I error variances: printed vs as built",
-                "variance (deg^2 or mm^2)",
-                &["paper", "covariance", "Monte Carlo"],
-                &groups
-            )
-        );
-    }
+    s.push_str(&plot_figure("table1", p));
     s.push_str("<table><tr><th>Cell</th><th>Paper</th><th>Closed form</th><th>Covariance</th><th>Monte Carlo</th><th>MC (FMU)</th><th>Verdict</th></tr>");
     for row in table1_rows(r) {
         s.push_str("<tr>");
@@ -263,137 +253,16 @@ pub fn html(r: &Report, p: &Plots) -> String {
         s.push_str("</tr>");
     }
     s.push_str("</table><h2>Tip noise at rest</h2>");
-    if !p.psd.is_empty() {
-        let series: Vec<Series> = p.psd.iter().map(|(l, f, y)| Series { label: l, x: f, y }).collect();
-        let xa = Axis {
-            lo: 0.5,
-            hi: 100.0,
-            log: true,
-        };
-        let ya = Axis::fit(
-            p.psd
-                .iter()
-                .flat_map(|(_, f, y)| f.iter().zip(y).filter(|(f, _)| **f >= 0.5).map(|(_, y)| *y)),
-            true,
-        );
-        let _ = write!(
-            s,
-            "<figure>{}</figure>",
-            line_chart(
-                "PSD of the tremor-band tip displacement at rest",
-                "frequency (Hz)",
-                "um^2/Hz",
-                xa,
-                ya,
-                &series,
-                &[(8.0, 12.0, "tremor band")],
-                &[]
-            )
-        );
-    }
+    s.push_str(&plot_figure("psd", p));
     s.push_str("<h2>Bandwidth sweep</h2>");
-    if !p.bode.is_empty() {
-        let gains: Vec<Series> = p
-            .bode
-            .iter()
-            .map(|(l, f, g, _)| Series { label: l, x: f, y: g })
-            .collect();
-        let phases: Vec<Series> = p
-            .bode
-            .iter()
-            .map(|(l, f, _, ph)| Series { label: l, x: f, y: ph })
-            .collect();
-        let xa = Axis {
-            lo: 1.0,
-            hi: 100.0,
-            log: true,
-        };
-        let ga = Axis::fit(
-            p.bode.iter().flat_map(|b| b.2.iter().copied()).chain([0.5, -6.0]),
-            false,
-        );
-        let pa = Axis::fit(p.bode.iter().flat_map(|b| b.3.iter().copied()), false);
-        let _ = write!(
-            s,
-            "<figure>{}</figure>",
-            line_chart(
-                "Gain: tremor-band tip X_W / true tip X_W",
-                "frequency (Hz)",
-                "gain (dB)",
-                xa,
-                ga,
-                &gains,
-                &[(8.0, 12.0, "tremor"), (15.0, 15.3, "15 Hz")],
-                &[(-3.0103, "-3 dB")]
-            )
-        );
-        let _ = write!(
-            s,
-            "<figure>{}</figure>",
-            line_chart(
-                "Phase",
-                "frequency (Hz)",
-                "phase (deg)",
-                xa,
-                pa,
-                &phases,
-                &[(8.0, 12.0, "tremor")],
-                &[(0.0, "0")]
-            )
-        );
-    }
+    s.push_str(&plot_figure("gain", p));
+    s.push_str(&plot_figure("phase", p));
     s.push_str("<h2>Tremor over time</h2>");
-    if !p.tremor.is_empty() {
-        let series: Vec<Series> = p.tremor.iter().map(|(l, t, y)| Series { label: l, x: t, y }).collect();
-        let xa = Axis::fit(p.tremor.iter().flat_map(|x| x.1.iter().copied()), false);
-        let ya = Axis::fit(p.tremor.iter().flat_map(|x| x.2.iter().copied()), false);
-        let _ = write!(
-            s,
-            "<figure>{}</figure>",
-            line_chart(
-                "Tip tremor along X_W (noise on)",
-                "time (s)",
-                "um",
-                Axis {
-                    lo: xa.lo,
-                    hi: xa.hi,
-                    log: false
-                },
-                ya,
-                &series,
-                &[],
-                &[]
-            )
-        );
-    }
+    s.push_str(&plot_figure("tremor", p));
     s.push_str("<h2>Tilt error at rest (paper sensor noise)</h2>");
-    if !p.tilt.is_empty() {
-        let series: Vec<Series> = p.tilt.iter().map(|(l, t, y)| Series { label: l, x: t, y }).collect();
-        let xa = Axis::fit(p.tilt.iter().flat_map(|x| x.1.iter().copied()), false);
-        let ya = Axis::fit(
-            p.tilt
-                .iter()
-                .flat_map(|x| x.2.iter().copied())
-                .filter(|v| v.is_finite() && *v > 1e-6),
-            true,
-        );
-        let _ = write!(
-            s,
-            "<figure>{}</figure>",
-            line_chart(
-                "Tilt error (angle between estimated and true Z_W in {B}), Z_B up",
-                "time (s)",
-                "deg",
-                xa,
-                ya,
-                &series,
-                &[],
-                &[(1.0, "1 deg"), (0.25, "0.25 deg")]
-            )
-        );
-    }
+    s.push_str(&plot_figure("tilt", p));
     s.push_str(
-        "<h2>Evidence checks</h2><table><tr><th>Check</th><th>Requirement</th><th>Passed</th><th>Detail</th></tr>",
+        "<h2 id=\"checks\">Evidence checks</h2><table><tr><th>Check</th><th>Requirement</th><th>Passed</th><th>Detail</th></tr>",
     );
     for c in &r.checks {
         let _ = write!(
@@ -433,6 +302,6 @@ pub fn html(r: &Report, p: &Plots) -> String {
     for (k, v) in &r.configurations {
         let _ = write!(s, "<li><code>{}</code>: {}</li>", esc(k), esc(v));
     }
-    s.push_str("</ul></body></html>");
+    s.push_str("</ul></section></body></html>");
     s
 }

@@ -118,6 +118,9 @@ pub struct Summary {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Report {
     pub title: String,
+    /// What produced the report: commit, versions, FMU hashes, configuration, date, host
+    /// (volatile values redacted in the snapshots).
+    pub identification: crate::identification::Identification,
     /// "full" or "test".
     pub run: String,
     pub paper: String,
@@ -125,7 +128,12 @@ pub struct Report {
     pub verdict_meaning: String,
     /// Statistical conventions of the intervals.
     pub statistics: Vec<String>,
+    /// Context of use and model risk (`verification/context.toml`).
+    pub context: crate::context::ContextOfUse,
     pub summary: Summary,
+    /// The audit diff against an older report (`verify --compare OLD_REPORT.json`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub comparison: Option<crate::compare::Comparison>,
     pub decisions: Vec<Decision>,
     pub requirements: Vec<RequirementResult>,
     pub figures: Vec<Figure>,
@@ -228,9 +236,11 @@ impl Report {
         serde_json::to_string_pretty(self).expect("report serialises")
     }
 
-    /// The report with host and timing details replaced (for the snapshots).
+    /// The report with host and timing details and the volatile values of the identification
+    /// block replaced (for the snapshots).
     pub fn redacted(&self) -> Report {
         let mut r = self.clone();
+        r.identification = r.identification.redacted();
         for v in r.host.values_mut() {
             *v = "[redacted]".into();
         }

@@ -1,19 +1,48 @@
 //! The test-configuration report: every evidence check passes (including the FMU runs through
 //! the `fmi` crate, bit-identical to the core library), the report is deterministic across
 //! thread counts, and its JSON and Markdown are the committed insta snapshots (the full report
-//! is produced by `cargo xtask verify`).
+//! is produced by `cargo xtask verify`). The snapshots carry the identification block with its
+//! volatile values (commit, tree state, versions, hashes, sizes, date, host) redacted: its
+//! structure, the FMU files used and the run configuration stay. The HTML of the same report is
+//! rendered in headless Chromium and measured there (every plot and card visible) and printed
+//! to PDF.
 
+use std::sync::OnceLock;
 use verification::fmu::FmuResults;
 use verification::report::Verdict;
-use verification::{Progress, Register, RunConfig, evaluate};
+use verification::{Plots, Progress, Register, Report, RunConfig, browser, evaluate, fmu_jobs, identification};
 
-fn run(threads: usize, fmu: &FmuResults) -> verification::Report {
+fn root() -> std::path::PathBuf {
+    std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
+}
+
+fn run(threads: usize, fmu: &FmuResults) -> (Report, Plots) {
     let reg = Register::load().expect("register parses");
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()
         .expect("pool");
-    pool.install(|| evaluate(&RunConfig::test(), &reg, Ok(fmu), &Progress { enabled: false }).0)
+    let cfg = RunConfig::test();
+    // Identified as the verify binary does it, before the run.
+    let fmus: Vec<_> = ["TremorImu", "TremorImuEstimator"]
+        .iter()
+        .flat_map(|m| fmu_jobs::built_fmus(&root(), m))
+        .map(|(_, p)| p)
+        .collect();
+    let ident = identification::collect(&root(), &cfg, &[], &fmu_jobs::python(&root()), &fmus);
+    let (mut r, p) = pool.install(|| evaluate(&cfg, &reg, Ok(fmu), &Progress { enabled: false }));
+    r.identification = ident;
+    (r, p)
+}
+
+/// The one-thread report, shared by the snapshot and the browser tests.
+fn one_thread() -> &'static (Report, Plots, FmuResults) {
+    static ONE: OnceLock<(Report, Plots, FmuResults)> = OnceLock::new();
+    ONE.get_or_init(|| {
+        let fmu = fmu_part();
+        let (r, p) = run(1, &fmu);
+        (r, p, fmu)
+    })
 }
 
 /// The FMU part of the test configuration: the built FMUs run in-process with the `fmi` crate
@@ -29,9 +58,8 @@ fn fmu_part() -> FmuResults {
 
 #[test]
 fn test_configuration_report() {
-    let fmu = fmu_part();
-    let one = run(1, &fmu);
-    let two = run(3, &fmu);
+    let (one, _, fmu) = one_thread();
+    let (two, _) = run(3, fmu);
     // Deterministic regardless of the thread count (fixed per-trial seeds, ordered reductions).
     assert_eq!(one.redacted().to_json(), two.redacted().to_json());
     let failed: Vec<_> = one
@@ -44,6 +72,13 @@ fn test_configuration_report() {
     // Every requirement of the register was evaluated.
     let reg = Register::load().unwrap();
     assert_eq!(one.requirements.len(), reg.requirements.len());
+    // The identification names what produced the report: the FMU files it loaded (four: two
+    // models, two FMI versions), hashed; the commit where there is a repository.
+    assert_eq!(one.identification.fmus.len(), 4, "{:?}", one.identification.fmus);
+    for f in &one.identification.fmus {
+        assert_eq!(f.sha256.len(), 64, "{f:?}");
+    }
+    assert!(!one.identification.commit.is_empty() && !one.identification.rustc.is_empty());
     for r in &one.requirements {
         assert_ne!(r.verdict, Verdict::NotEvaluated, "{} was not evaluated", r.id);
     }
@@ -79,4 +114,66 @@ fn writes_fmpy_reference() {
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../target/verification");
     verification::reference::write(&dir).expect("reference written");
     assert!(dir.join("reference.json").exists());
+}
+
+/// The HTML report in a real browser (headless Chromium, which `cargo xtask setup` installs):
+/// the summary, its verdict tiles, the five headline findings, every plot and every
+/// requirement card are laid out with a non-zero size and visible, every card's link leads to
+/// visible evidence; the page prints to a PDF of several pages.
+#[test]
+fn html_report_renders_in_chromium() {
+    let (r, p, _) = one_thread();
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("browser-check");
+    std::fs::create_dir_all(&dir).unwrap();
+    let html = verification::render::html(r, p);
+    let page = dir.join("report.html");
+    std::fs::write(&page, &html).unwrap();
+    let checked = dir.join("report-checked.html");
+    std::fs::write(&checked, browser::with_layout_check(&html)).unwrap();
+    let dom = browser::dump_dom(&checked).unwrap_or_else(|e| panic!("{e}"));
+    let boxes = browser::layout_results(&dom).unwrap_or_else(|e| panic!("{e}"));
+    let hidden: Vec<_> = boxes.iter().filter(|b| !b.shown()).collect();
+    assert!(hidden.is_empty(), "not visible in the browser: {hidden:?}");
+    let of = |kind: &str| boxes.iter().filter(|b| b.kind == kind).collect::<Vec<_>>();
+    assert_eq!(of("summary").len(), 1);
+    assert_eq!(of("tile").len(), 3, "met / not met / not evaluated");
+    assert_eq!(of("headline").len(), r.context.headlines.len());
+    // Every requirement has exactly one card, and its link target is there and visible.
+    let cards = of("card");
+    assert_eq!(cards.len(), r.requirements.len());
+    for q in &r.requirements {
+        let c: Vec<_> = cards.iter().filter(|c| c.id == q.id).collect();
+        assert_eq!(c.len(), 1, "card of {}", q.id);
+        assert_eq!(c[0].target, Some(true), "evidence of {} not found or not visible", q.id);
+    }
+    // Every plot: one per headline on the summary page, and the six of the evidence part.
+    let plots = of("plot");
+    for h in &r.context.headlines {
+        assert!(
+            plots.iter().any(|b| b.id == format!("{}@summary", h.plot)),
+            "headline plot {}",
+            h.plot
+        );
+    }
+    for key in verification::context::PLOT_KEYS {
+        assert!(
+            plots.iter().any(|b| b.id == format!("{key}@evidence")),
+            "plot {key} missing"
+        );
+    }
+    assert_eq!(
+        plots.len(),
+        r.context.headlines.len() + verification::context::PLOT_KEYS.len()
+    );
+    let pdf = dir.join("report.pdf");
+    let pages = browser::print_pdf(&page, &pdf).unwrap_or_else(|e| panic!("{e}"));
+    assert!(pages >= 3, "the report printed to {pages} pages");
+    eprintln!(
+        "browser check: {} elements visible ({} plots, {} cards); HTML {} bytes; PDF {pages} pages, {} bytes",
+        boxes.len(),
+        plots.len(),
+        cards.len(),
+        html.len(),
+        std::fs::metadata(&pdf).map_or(0, |m| m.len())
+    );
 }

@@ -41,7 +41,8 @@ enum Task {
     ModelDescription,
     /// The main job: build the FMUs and run the verification report. Exits non-zero when a
     /// requirement is not evaluated; arguments go to the verify binary (`--allow-partial`,
-    /// `--no-fmu`, `--test-config`, `--no-fmpy`, `--out DIR`).
+    /// `--no-fmu`, `--test-config`, `--no-fmpy`, `--out DIR`, `--compare OLD_REPORT.json`,
+    /// `--compare-tolerance X`). Also prints the report to report.pdf (headless Chromium).
     Verify {
         #[arg(trailing_var_arg = true, allow_hyphen_values = true)]
         args: Vec<String>,

@@ -7,10 +7,28 @@
 //! `--no-fmu` leaves the requirements that need the FMU not evaluated), unless
 //! `--allow-partial` is given; the report lists what was missing. `--out DIR` writes the
 //! report there instead.
+//!
+//! The report opens with its identification block (commit, versions, FMU hashes, configuration,
+//! date, host; collected before the run) and is also printed to `report.pdf` by headless
+//! Chromium (a warning, not a failure, when there is no browser). `--compare OLD_REPORT.json`
+//! compares the figures and verdicts with an older report's, prints the audit diff and writes
+//! it into the report; `--compare-tolerance X` is the relative tolerance for figures without
+//! an interval (default 1e-3).
 
 use std::path::PathBuf;
 use std::time::Instant;
-use verification::{Progress, Register, RunConfig, evaluate, fmu_jobs, render};
+use verification::{Progress, Register, RunConfig, browser, compare, evaluate, fmu_jobs, identification, render};
+
+/// The value after flag `name`: None when absent, an error when the value is missing.
+fn value_of<'a>(args: &'a [String], name: &str) -> Result<Option<&'a str>, String> {
+    match args.iter().position(|a| a == name) {
+        None => Ok(None),
+        Some(i) => args
+            .get(i + 1)
+            .map(|v| Some(v.as_str()))
+            .ok_or_else(|| format!("{name} needs a value")),
+    }
+}
 
 fn main() -> std::process::ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -47,6 +65,52 @@ fn main() -> std::process::ExitCode {
             return std::process::ExitCode::FAILURE;
         }
     };
+    if let Err(e) = verification::context::load() {
+        eprintln!("verify: {e}");
+        return std::process::ExitCode::FAILURE;
+    }
+    // The old report of --compare is read before the run, so that a wrong path fails at once.
+    let old = match value_of(&args, "--compare") {
+        Err(e) => {
+            eprintln!("verify: {e}");
+            return std::process::ExitCode::FAILURE;
+        }
+        Ok(None) => None,
+        Ok(Some(p)) => match std::fs::read_to_string(p)
+            .map_err(|e| e.to_string())
+            .and_then(|t| serde_json::from_str::<serde_json::Value>(&t).map_err(|e| e.to_string()))
+            .and_then(|v| compare::compare(&v, &v, p, 0.0).map(|_| v))
+        {
+            Ok(v) => Some((p.to_string(), v)),
+            Err(e) => {
+                eprintln!("verify: --compare {p}: {e}");
+                return std::process::ExitCode::FAILURE;
+            }
+        },
+    };
+    let tolerance = match value_of(&args, "--compare-tolerance").map(|v| v.map(str::parse::<f64>)) {
+        Ok(None) => compare::DEFAULT_RELATIVE_TOLERANCE,
+        Ok(Some(Ok(t))) if t.is_finite() && t >= 0.0 => t,
+        Ok(Some(_)) => {
+            eprintln!("verify: --compare-tolerance needs a finite number >= 0");
+            return std::process::ExitCode::FAILURE;
+        }
+        Err(e) => {
+            eprintln!("verify: {e}");
+            return std::process::ExitCode::FAILURE;
+        }
+    };
+    // Identification before the run: the FMU files are hashed as the run will load them.
+    let fmus: Vec<PathBuf> = if cfg.run_fmu {
+        ["TremorImu", "TremorImuEstimator"]
+            .iter()
+            .flat_map(|m| fmu_jobs::built_fmus(&root, m))
+            .map(|(_, p)| p)
+            .collect()
+    } else {
+        Vec::new()
+    };
+    let ident = identification::collect(&root, &cfg, &args, &fmu_jobs::python(&root), &fmus);
     let start = Instant::now();
     let progress = Progress { enabled: true };
     let allow_partial = args.iter().any(|a| a == "--allow-partial");
@@ -62,6 +126,23 @@ fn main() -> std::process::ExitCode {
     report
         .host
         .insert("elapsed_s".into(), format!("{:.1}", start.elapsed().as_secs_f64()));
+    report.identification = ident;
+    let mut compare_failed = false;
+    if let Some((path, old)) = &old {
+        let new = serde_json::to_value(&report).expect("report serialises");
+        match compare::compare(old, &new, path, tolerance) {
+            Ok(c) => {
+                for l in c.lines() {
+                    println!("compare: {l}");
+                }
+                report.comparison = Some(c);
+            }
+            Err(e) => {
+                eprintln!("verify: --compare {path}: {e}");
+                compare_failed = true;
+            }
+        }
+    }
     let files = [
         ("report.json", report.to_json()),
         ("report.md", report.to_markdown()),
@@ -72,6 +153,10 @@ fn main() -> std::process::ExitCode {
             eprintln!("verify: cannot write {name}: {e}");
             return std::process::ExitCode::FAILURE;
         }
+    }
+    match browser::print_pdf(&out.join("report.html"), &out.join("report.pdf")) {
+        Ok(pages) => eprintln!("verify: report.pdf printed by headless Chromium: {pages} pages"),
+        Err(e) => eprintln!("verify: warning: report.pdf not written: {e}"),
     }
     let s = &report.summary;
     eprintln!(
@@ -87,7 +172,10 @@ fn main() -> std::process::ExitCode {
     for q in &report.requirements {
         eprintln!("  {:<18} {}", q.id, q.verdict.label());
     }
-    let problems = report.exit_problems(allow_partial);
+    let mut problems = report.exit_problems(allow_partial);
+    if compare_failed {
+        problems.push("the comparison with the old report failed (see above)".into());
+    }
     for p in &problems {
         eprintln!("verify: {p}");
     }
