@@ -125,12 +125,16 @@ pub fn evaluate(
     bandwidth(&mut cx);
     tremor(&mut cx);
     drift::drift(&mut cx);
+    cancellation::cancel(&mut cx);
     fmu_checks(&mut cx);
     assemble(cx)
 }
 
 #[path = "evaluate_drift.rs"]
 mod drift;
+
+#[path = "evaluate_cancel.rs"]
+mod cancellation;
 
 fn configurations(cx: &mut Ctx) {
     let n = cx.cfg.mc_trials;

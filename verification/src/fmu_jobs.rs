@@ -752,5 +752,16 @@ pub fn run_all(cfg: &RunConfig, root: &Path, out: &Path, progress: &Progress) ->
             r.tremor.push(tremor_metrics(label, col(v, TIP_X)?, &tremor, start));
         }
     }
+    // R-CANCEL through the estimator and manipulator FMUs (`fmu_cancel`); a failure to run
+    // is a failed check, so R-CANCEL is not evaluated.
+    if let Err(e) = crate::fmu_cancel::run(root, fmpy.is_ok().then_some(out), &mut r) {
+        r.checks.push(FmuCheck {
+            id: "chk.fmu.cancel.ran".into(),
+            requirement: "R-CANCEL".into(),
+            description: "The cancellation chain ran through the TremorImuEstimator and Manipulator FMUs".into(),
+            passed: false,
+            detail: e,
+        });
+    }
     Ok(r)
 }

@@ -5,10 +5,12 @@
 // Numeric code indexes axes by number; plot series are plain tuples.
 #![allow(clippy::needless_range_loop, clippy::type_complexity, clippy::too_many_arguments)]
 
+pub mod cancel;
 pub mod config;
 pub mod evaluate;
 pub mod fmi_crate;
 pub mod fmu;
+pub mod fmu_cancel;
 pub mod fmu_jobs;
 pub mod reference;
 pub mod register;

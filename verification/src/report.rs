@@ -148,6 +148,9 @@ pub struct Plots {
     pub tilt: Vec<(String, Vec<f64>, Vec<f64>)>,
     /// Table I comparison: (cell label, printed, covariance, MC, MC lo, MC hi), in display units.
     pub table1: Vec<(String, f64, f64, f64, f64, f64)>,
+    /// R-CANCEL: amplitude spectral density of the tip's tremor with and without cancellation:
+    /// (label, f Hz, um/sqrt(Hz)).
+    pub cancel: Vec<(String, Vec<f64>, Vec<f64>)>,
 }
 
 /// Collects figures and checks while the evaluators run.

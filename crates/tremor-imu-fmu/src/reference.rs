@@ -5,7 +5,9 @@
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 use tremor_imu::estimator::{AllAccelerometerEstimator, Estimate, EstimatorConfig, differential_accelerations};
 use tremor_imu::kinematics::{BodyState, Trajectory, Tremor, specific_forces};
+use tremor_imu::manipulator::ManipulatorConfig;
 use tremor_imu::sensor::{AccelParams, AccelerometerArray};
+use tremor_imu::tremor::{Canceller, CancellerConfig, CancellerOutput, WflcConfig};
 use tremor_imu::{Channel, Geometry, Readings};
 
 /// Input names of `TremorImu`, value-reference order.
@@ -57,6 +59,23 @@ pub fn estimate_names() -> Vec<String> {
         };
         for c in comps {
             v.push(format!("estimate.{n}.{c}"));
+        }
+    }
+    v
+}
+
+/// The canceller's output names of `TremorImuEstimator`, value-reference order.
+pub fn cancel_names() -> Vec<String> {
+    let mut v = Vec::new();
+    for n in [
+        "frequency_b",
+        "amplitude_b",
+        "estimate_b",
+        "estimate_w",
+        "cancel_command_b",
+    ] {
+        for c in ["x", "y", "z"] {
+            v.push(format!("tremor.{n}.{c}"));
         }
     }
     v
@@ -186,6 +205,9 @@ pub const STATUS_OUTPUTS: [&str; 5] = [
 /// interpolated differential accelerations).
 pub struct EstimatorReference {
     estimator: AllAccelerometerEstimator,
+    /// The canceller on the instrument-frame tremor output, with the FMU's defaults.
+    canceller: Canceller,
+    cancel_out: Option<CancellerOutput>,
     last_raw: Option<[f64; 6]>,
     last_used: [f64; 6],
     same: [u32; 6],
@@ -206,6 +228,17 @@ impl EstimatorReference {
     pub fn new(r0: &[f64; 6]) -> Self {
         let mut e = EstimatorReference {
             estimator: AllAccelerometerEstimator::new(EstimatorConfig::drift_bounded_default()).expect("valid"),
+            // FMU defaults: cancel.amplitude_floor 0.5 um, cancel.time_constant 0.5 s, band 6-16 Hz
+            // from 10 Hz, cancel.lead = the group delay of Micron's stage (100 Hz, damping 0.7).
+            canceller: Canceller::new(
+                CancellerConfig {
+                    tracker: WflcConfig::tremor_default(1e-3, 0.5e-6),
+                    lead_s: ManipulatorConfig::micron_default(1e-3).group_delay_s(),
+                },
+                &EstimatorConfig::drift_bounded_default().band_pass,
+            )
+            .expect("valid"),
+            cancel_out: None,
             last_raw: None,
             last_used: [0.0; 6],
             same: [0; 6],
@@ -303,17 +336,26 @@ impl EstimatorReference {
         }
         let r = Readings::from(used);
         for _ in 0..n {
-            self.estimator.step(&r);
+            let e = self.estimator.step(&r);
+            self.cancel_out = Some(self.canceller.step(&e.tremor_tip_displacement_b_m));
         }
     }
 
-    /// The real outputs (the estimates), [`Self::output_names`] order.
+    /// The real outputs (the estimates, then the canceller's), [`Self::output_names`] order.
     pub fn outputs(&self) -> Vec<f64> {
-        estimate_values(self.estimator.estimate())
+        let mut v = estimate_values(self.estimator.estimate());
+        let c = self.cancel_out.expect("sample 0 was taken");
+        let w = self.estimator.estimate().attitude_wb * c.tremor_now_m;
+        for x in [c.frequency_hz, c.amplitude_m, c.tremor_now_m, w, c.command_m] {
+            v.extend_from_slice(&[x.x, x.y, x.z]);
+        }
+        v
     }
 
     pub fn output_names() -> Vec<String> {
-        estimate_names()
+        let mut v = estimate_names();
+        v.extend(cancel_names());
+        v
     }
 
     /// The integer and Boolean outputs, [`STATUS_OUTPUTS`] order (Boolean as 0 / 1).

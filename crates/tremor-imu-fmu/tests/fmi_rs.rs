@@ -9,7 +9,7 @@ use std::sync::Arc;
 use tremor_imu::kinematics::{Trajectory, Tremor};
 use tremor_imu_fmu::models;
 
-const MODELS_ALL: [&str; 3] = ["TremorImu", "TremorImuEstimator", "MotionSource"];
+const MODELS_ALL: [&str; 4] = ["TremorImu", "TremorImuEstimator", "MotionSource", "Manipulator"];
 const H: f64 = 1e-3;
 const STOP: f64 = 0.2;
 

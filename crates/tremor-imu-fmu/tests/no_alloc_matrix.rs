@@ -81,6 +81,11 @@ fn inputs(model: &str, t: f64) -> Vec<f64> {
             s.angular_acceleration_b_radps2,
         );
         vec![a.x, a.y, a.z, q.w, q.i, q.j, q.k, w.x, w.y, w.z, al.x, al.y, al.z]
+    } else if model == "Manipulator" {
+        // command_b, instrument.tip_displacement_w, instrument.attitude_wb
+        let (p, q) = (s.position_w_m, s.attitude_wb);
+        let c = 20e-6 * (62.8 * t).sin();
+        vec![c, -c, 0.5 * c, p.x, p.y, p.z, q.w, q.i, q.j, q.k]
     } else {
         ideal_readings(&tremor_imu::Geometry::paper_default(), &s)
             .iter()
@@ -184,4 +189,9 @@ fn tremor_imu_every_effect_does_not_allocate() {
 fn tremor_imu_estimator_does_not_allocate() {
     check("TremorImuEstimator", &[], "paper estimator", 2.0);
     check("TremorImuEstimator", &compensated(), "compensated estimator", 2.0);
+}
+
+#[test]
+fn manipulator_does_not_allocate() {
+    check("Manipulator", &[], "default actuator", 2.0);
 }

@@ -103,7 +103,15 @@ impl WflcConfig {
     /// - `amplitude_floor` in the signal's units: about a fiftieth of the smallest tremor
     ///   to track, e.g. 1e-3 m/s^2 for a tip acceleration or 0.5e-6 m for a displacement.
     pub fn tremor_default(sample_period_s: f64, amplitude_floor: f64) -> Self {
-        let mu = 2.0 * sample_period_s / 0.5;
+        Self::with_time_constant(sample_period_s, amplitude_floor, 0.5)
+    }
+
+    /// [`Self::tremor_default`] with the envelope time constant `tau` (s) instead of 0.5 s:
+    /// `mu = 2 T / tau`, `mu_0 = mu^2 / 2`, bias ten times slower. A longer `tau` passes less
+    /// noise (the FLC's noise bandwidth is about `1 / (pi tau)` Hz) and follows amplitude and
+    /// frequency changes more slowly.
+    pub fn with_time_constant(sample_period_s: f64, amplitude_floor: f64, time_constant_s: f64) -> Self {
+        let mu = 2.0 * sample_period_s / time_constant_s;
         WflcConfig {
             sample_period_s,
             harmonics: 1,
@@ -598,12 +606,21 @@ pub struct CancellerConfig {
 pub struct CancellerOutput {
     /// Zero-phase tremor displacement at the next sample, m.
     pub tremor_m: nalgebra::Vector3<f64>,
+    /// Zero-phase tremor displacement at the sample just taken (the time of the input), m.
+    pub tremor_now_m: nalgebra::Vector3<f64>,
     /// Displacement command: minus the tremor `lead_s` after the next sample, m.
     pub command_m: nalgebra::Vector3<f64>,
     /// Tremor frequency per axis, Hz.
     pub frequency_hz: nalgebra::Vector3<f64>,
     /// Tremor amplitude per axis (before the band-pass), m.
     pub amplitude_m: nalgebra::Vector3<f64>,
+}
+
+/// Plain-data state of a [`Canceller`]: the WFLC and the FLC of each axis.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct CancellerState {
+    pub wflc: [CombinerState; 3],
+    pub flc: [CombinerState; 3],
 }
 
 /// Zero-phase tremor estimate and cancellation command from the estimator's tremor-band
@@ -657,6 +674,22 @@ impl Canceller {
         &self.axes
     }
 
+    /// The state of every axis (plain data), for save and restore.
+    pub fn state(&self) -> CancellerState {
+        CancellerState {
+            wflc: self.axes.map(|a| *a.wflc.state()),
+            flc: self.axes.map(|a| *a.flc.state()),
+        }
+    }
+
+    /// Restore a state taken with [`Self::state`] of a canceller with the same configuration.
+    pub fn set_state(&mut self, s: &CancellerState) {
+        for (k, ax) in self.axes.iter_mut().enumerate() {
+            ax.wflc.set_state(&s.wflc[k]);
+            ax.flc.set_state(&s.flc[k]);
+        }
+    }
+
     /// One sample of the tremor-band displacement (m, any frame); the outputs are in the same
     /// frame.
     pub fn step(&mut self, band_displacement_m: &nalgebra::Vector3<f64>) -> CancellerOutput {
@@ -664,6 +697,7 @@ impl Canceller {
         let h = |f: f64| band.response(f, t_s);
         let mut out = CancellerOutput {
             tremor_m: nalgebra::Vector3::zeros(),
+            tremor_now_m: nalgebra::Vector3::zeros(),
             command_m: nalgebra::Vector3::zeros(),
             frequency_hz: nalgebra::Vector3::zeros(),
             amplitude_m: nalgebra::Vector3::zeros(),
@@ -671,8 +705,9 @@ impl Canceller {
         for (k, ax) in self.axes.iter_mut().enumerate() {
             let x = band_displacement_m[k];
             ax.step(x, x);
-            let [now, ahead] = ax.flc.predict_before([0.0, lead], h);
-            out.tremor_m[k] = now;
+            let [now, next, ahead] = ax.flc.predict_before([-t_s, 0.0, lead], h);
+            out.tremor_now_m[k] = now;
+            out.tremor_m[k] = next;
             out.command_m[k] = -ahead;
             out.frequency_hz[k] = ax.wflc.frequency_hz();
             out.amplitude_m[k] = ax.flc.amplitude() / h(ax.flc.c.frequency_hz()).norm();

@@ -57,29 +57,31 @@ pub fn build_all() -> Result<()> {
     }
     let dir = root().join("fmu/dist/ssp");
     std::fs::create_dir_all(&dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
-    for fmi in VERSIONS {
-        let path = dir.join(ssp::file_name(fmi));
-        package_ssp(&path, fmi)?;
-        eprintln!("xtask: wrote {}", path.display());
+    for system in ssp::SYSTEMS {
+        for fmi in VERSIONS {
+            let path = dir.join(system.file_name(fmi));
+            package_ssp(&path, system, fmi)?;
+            eprintln!("xtask: wrote {}", path.display());
+        }
     }
     Ok(())
 }
 
 /// `<System>.ssp`: `SystemStructure.ssd` and the element FMUs of `fmu/dist/fmi{2,3}/` under
 /// `resources/` (stored: they are zip archives already).
-fn package_ssp(path: &Path, fmi: FmiVersion) -> Result<()> {
+fn package_ssp(path: &Path, system: &ssp::System, fmi: FmiVersion) -> Result<()> {
     let err = |e: &dyn std::fmt::Display| format!("cannot write {}: {e}", path.display());
     let file = std::fs::File::create(path).map_err(|e| err(&e))?;
     let mut z = zip::ZipWriter::new(file);
     let opts = SimpleFileOptions::default();
-    let ssd = ssp::ssd(fmi);
+    let ssd = system.ssd(fmi);
     z.start_file(
         "SystemStructure.ssd",
         opts.compression_method(zip::CompressionMethod::Deflated),
     )
     .map_err(|e| err(&e))?;
     z.write_all(ssd.as_bytes()).map_err(|e| err(&e))?;
-    for (_, identifier) in ssp::ELEMENTS {
+    for &(_, identifier) in system.elements {
         let fmu = root()
             .join("fmu/dist")
             .join(format!("fmi{}", fmi.major()))

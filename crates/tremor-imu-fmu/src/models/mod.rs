@@ -1,6 +1,8 @@
 //! The models, one file each, knowing nothing of FMI: each declares its variable table and
 //! implements [`Model`] on the flat value array that table indexes.
 
+pub mod cancel;
+pub mod manipulator;
 pub mod motion_source;
 pub mod screening;
 mod shared;
@@ -77,7 +79,12 @@ pub(crate) fn save_checked<T: serde::Serialize + serde::de::DeserializeOwned>(
 }
 
 /// Every model of this binary.
-pub const MODELS: &[ModelInfo] = &[tremor_imu::INFO, tremor_imu_estimator::INFO, motion_source::INFO];
+pub const MODELS: &[ModelInfo] = &[
+    tremor_imu::INFO,
+    tremor_imu_estimator::INFO,
+    motion_source::INFO,
+    manipulator::INFO,
+];
 
 /// The model with `identifier`.
 pub fn find(identifier: &str) -> Option<&'static ModelInfo> {

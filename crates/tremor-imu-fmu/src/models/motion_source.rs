@@ -70,6 +70,7 @@ struct Vrs {
     angular_acceleration: [usize; 3],
     tip_displacement: [usize; 3],
     tremor_tip_displacement: [usize; 3],
+    tip_tremor: [usize; 3],
 }
 
 const HOLD: &str = "; value at the last internal sample at or before the communication point";
@@ -231,6 +232,15 @@ fn new() -> (Vec<Variable>, MotionSource) {
              estimator's band-pass (compare estimate.tremor_tip_displacement_w){HOLD}"
         ),
     );
+    let tip_tremor = b.vec3(
+        "truth.tip_tremor_w",
+        Output,
+        z,
+        "m",
+        &format!(
+            "The tremor part of the true tool-tip displacement, in {{W}}: scenarios 1 and 2 the tip position minus              its position under the voluntary motion alone (Tremor::tip_tremor_w_m), not filtered; scenarios 3 and 4              truth.tip_displacement_w; 0 at rest (score a tremor canceller against it){HOLD}"
+        ),
+    );
     let vrs = Vrs {
         sample_period,
         scenario,
@@ -252,6 +262,7 @@ fn new() -> (Vec<Variable>, MotionSource) {
         angular_acceleration,
         tip_displacement,
         tremor_tip_displacement,
+        tip_tremor,
     };
     (b.finish(), MotionSource { vrs, run: None })
 }
@@ -399,7 +410,14 @@ pub struct MotionSource {
 }
 
 impl MotionSource {
-    fn write(&self, v: &mut [Scalar], s: &BodyState, tip: &Vector3<f64>, tremor: &Vector3<f64>) {
+    fn write(
+        &self,
+        v: &mut [Scalar],
+        s: &BodyState,
+        tip: &Vector3<f64>,
+        tremor: &Vector3<f64>,
+        tip_tremor: &Vector3<f64>,
+    ) {
         let o = &self.vrs;
         set_vec3(v, &o.acceleration, &s.acceleration_w_mps2);
         let q = s.attitude_wb;
@@ -410,6 +428,7 @@ impl MotionSource {
         set_vec3(v, &o.angular_acceleration, &s.angular_acceleration_b_radps2);
         set_vec3(v, &o.tip_displacement, tip);
         set_vec3(v, &o.tremor_tip_displacement, tremor);
+        set_vec3(v, &o.tip_tremor, tip_tremor);
     }
 }
 
@@ -446,10 +465,15 @@ impl Model for MotionSource {
             let tip = body.point_position_w(&sc.tip_b) - st.tip0_w_m;
             let tremor = Vector3::from_fn(|k, _| sc.band.run(&mut st.band[k], tip[k]));
             st.next += 1;
-            last = Some((body, tip, tremor));
+            last = Some((t, body, tip, tremor));
         }
-        if let Some((body, tip, tremor)) = last {
-            self.write(v, &body, &tip, &tremor);
+        if let Some((t, body, tip, tremor)) = last {
+            let tip_tremor = match &sc.trajectory {
+                AnyTrajectory::Tremor(tr) => tr.tip_tremor_w_m(&sc.tip_b, t),
+                AnyTrajectory::Rest(_) => Vector3::zeros(),
+                _ => tip,
+            };
+            self.write(v, &body, &tip, &tremor, &tip_tremor);
         }
         Ok(())
     }

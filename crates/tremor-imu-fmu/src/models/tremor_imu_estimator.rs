@@ -1,6 +1,7 @@
 //! `TremorImuEstimator`: six accelerometer readings in (recorded data or another sensor
 //! model), screened for bad data ([`super::screening`]), the estimates of the 6A estimator out.
 
+use super::cancel::{self, CancelVrs};
 use super::screening::{Screen, ScreenVrs};
 use super::shared::{self, EstimateVrs, EstimatorVrs};
 use super::{Model, ModelInfo, Notice};
@@ -8,6 +9,7 @@ use crate::variables::{Causality::*, Scalar, TableBuilder, Variable};
 use serde::{Deserialize, Serialize};
 use tremor_imu::Readings;
 use tremor_imu::estimator::{AllAccelerometerEstimator, EstimatorConfig, EstimatorState};
+use tremor_imu::tremor::{Canceller, CancellerConfig, CancellerOutput, CancellerState};
 
 pub const INFO: ModelInfo = ModelInfo {
     identifier: "TremorImuEstimator",
@@ -28,6 +30,7 @@ struct Vrs {
     estimator: EstimatorVrs,
     screen: ScreenVrs,
     estimate: EstimateVrs,
+    cancel: CancelVrs,
 }
 
 /// The start values of the reading inputs: the ideal readings at rest with Z_B up (the
@@ -84,6 +87,7 @@ fn build() -> (Vec<Variable>, Box<dyn Model>) {
         ),
     );
     let estimate = shared::declare_estimate_outputs(&mut b);
+    let cancel = cancel::declare(&mut b);
     let mask = "bit i set for channel i of eq. (18): 1 a1x, 2 a1z, 4 a2y, 8 a2z, 16 a3x, 32 a3y; \
                 value of the last update";
     let missing = b.count(
@@ -129,6 +133,7 @@ fn build() -> (Vec<Variable>, Box<dyn Model>) {
             replaced_samples,
         },
         estimate,
+        cancel,
     };
     (
         b.finish(),
@@ -143,7 +148,7 @@ fn build() -> (Vec<Variable>, Box<dyn Model>) {
 
 pub struct TremorImuEstimator {
     vrs: Vrs,
-    run: Option<AllAccelerometerEstimator>,
+    run: Option<(AllAccelerometerEstimator, Canceller)>,
     screen: Screen,
     notes: Vec<Notice>,
 }
@@ -153,18 +158,22 @@ struct Saved {
     config: EstimatorConfig,
     estimator: EstimatorState,
     screen: Screen,
+    cancel: CancellerConfig,
+    canceller: CancellerState,
 }
 
 impl Model for TremorImuEstimator {
     fn initialize(&mut self, v: &[Scalar]) -> Result<(), String> {
         let config = shared::estimator_config(v, &self.vrs.estimator)?;
-        self.run = Some(AllAccelerometerEstimator::new(config).map_err(|e| format!("invalid parameters: {e}"))?);
+        let est = AllAccelerometerEstimator::new(config).map_err(|e| format!("invalid parameters: {e}"))?;
+        let canc = cancel::build(v, &self.vrs.cancel, config.sample_period_s, &config.band_pass)?;
+        self.run = Some((est, canc));
         self.screen = Screen::default();
         Ok(())
     }
 
     fn step(&mut self, v: &mut [Scalar], n: u64) -> Result<(), String> {
-        let Some(est) = self.run.as_mut().filter(|_| n > 0) else {
+        let Some((est, canc)) = self.run.as_mut().filter(|_| n > 0) else {
             return Ok(());
         };
         let raw = self.vrs.readings.map(|i| v[i].real());
@@ -176,20 +185,29 @@ impl Model for TremorImuEstimator {
             est.correct_differential_velocity(&c);
         }
         let r = Readings::from(used);
+        let mut out: Option<CancellerOutput> = None;
         for _ in 0..n {
-            est.step(&r);
+            let e = est.step(&r);
+            out = Some(canc.step(&e.tremor_tip_displacement_b_m));
         }
         shared::write_estimate(v, &self.vrs.estimate, est.estimate());
+        if let Some(o) = out {
+            cancel::write(v, &self.vrs.cancel, &o, &est.estimate().attitude_wb);
+        }
         self.vrs.screen.write(v, &self.screen);
         Ok(())
     }
 
     fn save(&self) -> Result<Option<serde_json::Value>, String> {
-        let Some(est) = self.run.as_ref() else { return Ok(None) };
+        let Some((est, canc)) = self.run.as_ref() else {
+            return Ok(None);
+        };
         super::save_checked(&Saved {
             config: *est.config(),
             estimator: est.state(),
             screen: self.screen.clone(),
+            cancel: *canc.config(),
+            canceller: canc.state(),
         })
     }
 
@@ -202,7 +220,10 @@ impl Model for TremorImuEstimator {
         let saved: Saved = serde_json::from_value(state.clone()).map_err(|e| format!("model state: {e}"))?;
         let mut est = AllAccelerometerEstimator::new(saved.config).map_err(|e| format!("model state: {e}"))?;
         est.set_state(&saved.estimator);
-        self.run = Some(est);
+        let mut canc =
+            Canceller::new(saved.cancel, &saved.config.band_pass).map_err(|e| format!("model state: {e}"))?;
+        canc.set_state(&saved.canceller);
+        self.run = Some((est, canc));
         self.screen = saved.screen;
         Ok(())
     }

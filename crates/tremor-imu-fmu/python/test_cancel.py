@@ -1,0 +1,233 @@
+"""The tremor-cancellation system fmu/dist/ssp/TremorCancel_fmi{2,3}.ssp (MotionSource ->
+TremorImu -> TremorImuEstimator -> Manipulator, command = the estimator's
+tremor.cancel_command_b) in the three masters: ecos (FMI 2.0 and 3.0), libcosim (FMI 2.0) and
+FMPy (FMI 2.0 and 3.0, stage by stage with simulate_fmu: its SSP master sets every connected
+input to 0.0 before the first step, which TremorImu rejects, see test_system.py).
+
+Delay semantics (test_system.py): ecos and libcosim delay each connection by one step, so the
+command at t_k is computed from the motion of t_(k-2); the SSD's cancel.lead is the actuator's
+group delay plus those two samples. Each stage is checked bit for bit against the same FMU run
+alone in FMPy on the master's recorded inputs with that delay (the FMUs are bit-identical to the
+core library by the Rust tests, crates/tremor-imu-fmu/tests/cancel.rs), and the attenuation of
+the tip's 6-16 Hz motion is computed from the master's own outputs: the tip's tremor with
+cancellation is motion's truth.tip_tremor_w plus manipulator's actuator.displacement_w.
+"""
+
+import zipfile
+
+import numpy as np
+import pytest
+import fmpy
+from fmpy import read_model_description
+from fmpy.ssp.ssd import read_ssd
+
+from test_system import DIST, H, READINGS, same_bits
+
+STEPS = 12000  # 12 s: the canceller converges within a few seconds (tau 0.5 s)
+FROM = 4000  # figures over 4-12 s
+SET = "estimator_initial"
+XYZ = "xyz"
+TREMOR = [f"truth.tip_tremor_w.{a}" for a in XYZ]
+COMMAND = [f"tremor.cancel_command_b.{a}" for a in XYZ]
+ACTUATOR_W = [f"actuator.displacement_w.{a}" for a in XYZ]
+ACTUATOR_B = [f"actuator.displacement_b.{a}" for a in XYZ]
+TIP = [f"truth.tip_displacement_w.{a}" for a in XYZ]
+ATTITUDE = [f"body.attitude_wb.{c}" for c in "wxyz"]
+# The band-pass output used directly as the command removes 4-5 dB (R-CANCEL, natively): the
+# canceller in a master must do better than that.
+DIRECT_DB = 5.0
+
+
+def ssp_path(fmi):
+    p = DIST / "ssp" / f"TremorCancel_fmi{fmi}.ssp"
+    if not p.exists():
+        pytest.fail(f"{p} is missing: run `cargo xtask fmu` first")
+    return p
+
+
+def parameters(fmi):
+    ssd = read_ssd(str(ssp_path(fmi)))
+    est = next(e for e in ssd.system.elements if e.name == "estimator")
+    return {p.name: float(p.value) for b in est.parameterBindings for s in b.parameterValues for p in s.parameters}
+
+
+def recorded():
+    return {
+        "motion": TREMOR + TIP + ATTITUDE,
+        "imu": READINGS,
+        "estimator": COMMAND,
+        "manipulator": ACTUATOR_W + ACTUATOR_B,
+    }
+
+
+def run_ecos(fmi):
+    from ecospy import EcosSimulation
+
+    rows = {(e, n): [] for e, ns in recorded().items() for n in ns}
+    sim = EcosSimulation(step_size=H, ssp_path=str(ssp_path(fmi)))
+    try:
+        sim.init(parameter_set=SET)
+
+        def record():
+            for (e, n), col in rows.items():
+                col.append(sim.get_real(f"{e}::{n}"))
+
+        record()
+        for _ in range(STEPS):
+            sim.step()
+            record()
+        sim.terminate()
+    finally:
+        sim.free()
+    return {k: np.array(v) for k, v in rows.items()}
+
+
+def run_libcosim():
+    from libcosimpy.CosimEnums import CosimVariableType
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+    from libcosimpy.CosimObserver import CosimObserver
+
+    log_output_level(CosimLogLevel.WARNING)
+    ex = CosimExecution.from_ssp_file(str(ssp_path(2)), step_size=round(H * 1e9))
+    obs = CosimObserver.create_time_series(buffer_size=STEPS + 10)
+    ex.add_observer(obs)
+    index = {s.name.decode(): s.index for s in ex.slave_infos()}
+    vr = {e: {v.name.decode(): v.reference for v in ex.slave_variables(index[e])} for e in recorded()}
+    for e, ns in recorded().items():
+        for n in ns:
+            obs.start_time_series(index[e], vr[e][n], CosimVariableType.REAL)
+    assert ex.step(STEPS)
+    rows = {}
+    for e, ns in recorded().items():
+        for n in ns:
+            # libcosimpy 0.0.6 returns one sample fewer than asked when reading from step 0.
+            _, s0, v0 = obs.time_series_real_samples(index[e], vr[e][n], 0, 2)
+            _, steps, values = obs.time_series_real_samples(index[e], vr[e][n], 1, STEPS)
+            assert list(s0) + list(steps) == list(range(STEPS + 1)), (e, n, len(steps))
+            rows[(e, n)] = np.array(list(v0) + list(values))
+    return rows
+
+
+def alone(fmi, model, inputs, outputs, start_values=None):
+    """`model` run alone in FMPy on the columns `inputs` (rows 0..STEPS): sample 0 with row 0,
+    the step from t_k with row k (FMPy's zero-order hold)."""
+    names = ["time"] + list(inputs)
+    table = np.column_stack([np.arange(STEPS + 1) * H] + [inputs[n] for n in inputs])
+    signals = np.array([tuple(r) for r in table], dtype=[(n, np.float64) for n in names])
+    return fmpy.simulate_fmu(
+        str(DIST / f"fmi{fmi}" / f"{model}.fmu"),
+        start_time=0.0,
+        stop_time=STEPS * H,
+        output_interval=H,
+        input=signals,
+        output=outputs,
+        start_values=start_values or {},
+    )
+
+
+def band_rms(x):
+    """6-16 Hz RMS of the 3-D motion x (rows, 3) by Welch (Hann, 4096 samples, 50 % overlap)."""
+    n = 4096
+    w = 0.5 - 0.5 * np.cos(2 * np.pi * np.arange(n) / n)
+    u = np.sum(w * w)
+    f = np.arange(n // 2 + 1) / (n * H)
+    band = (f >= 6.0) & (f <= 16.0)
+    total = 0.0
+    for a in range(3):
+        segs = [x[s : s + n, a] for s in range(0, len(x) - n + 1, n // 2)]
+        p = np.mean([np.abs(np.fft.rfft((s - s.mean()) * w)) ** 2 for s in segs], axis=0) * 2 * H / u
+        total += np.sum(p[band]) / (n * H)
+    return np.sqrt(total)
+
+
+def attenuation_db(rows):
+    tremor = np.column_stack([rows[("motion", n)] for n in TREMOR])[FROM:]
+    act = np.column_stack([rows[("manipulator", n)] for n in ACTUATOR_W])[FROM:]
+    return 20 * np.log10(band_rms(tremor) / band_rms(tremor + act))
+
+
+def check_stages(fmi, rows):
+    """Each stage bit for bit against the FMU run alone on the master's inputs: the estimator's
+    command on TremorImu's readings, the manipulator's displacement on the estimator's command
+    and the motion's tip and attitude, all recorded as outputs (the master hands over the
+    outputs of t_k for the step from t_k)."""
+    imu = {n: rows[("imu", n)] for n in READINGS}
+    est = alone(fmi, "TremorImuEstimator", imu, COMMAND, parameters(fmi))
+    for n in COMMAND:
+        assert same_bits(rows[("estimator", n)], est[n]), n
+    inputs = {f"command_b.{a}": rows[("estimator", f"tremor.cancel_command_b.{a}")] for a in XYZ}
+    inputs.update({f"instrument.tip_displacement_w.{a}": rows[("motion", f"truth.tip_displacement_w.{a}")] for a in XYZ})
+    inputs.update({f"instrument.attitude_wb.{c}": rows[("motion", f"body.attitude_wb.{c}")] for c in "wxyz"})
+    man = alone(fmi, "Manipulator", inputs, ACTUATOR_B + ACTUATOR_W)
+    for n in ACTUATOR_B + ACTUATOR_W:
+        assert same_bits(rows[("manipulator", n)], man[n]), n
+
+
+@pytest.mark.parametrize("fmi", [2, 3])
+def test_cancel_ssd_is_valid_ssp_1_0_and_connects_every_input(fmi):
+    ssd = read_ssd(str(ssp_path(fmi)), validate=True)
+    assert [e.name for e in ssd.system.elements] == ["motion", "imu", "estimator", "manipulator"]
+    ends = [(c.endElement, c.endConnector) for c in ssd.system.connections]
+    assert len(ends) == len(set(ends))
+    for e, model in [("imu", "TremorImu"), ("estimator", "TremorImuEstimator"), ("manipulator", "Manipulator")]:
+        md = read_model_description(str(DIST / f"fmi{fmi}" / f"{model}.fmu"))
+        for v in md.modelVariables:
+            if v.causality == "input":
+                assert (e, v.name) in ends, (e, v.name)
+    starts = {(c.endElement, c.endConnector): (c.startElement, c.startConnector) for c in ssd.system.connections}
+    assert starts[("manipulator", "command_b.x")] == ("estimator", "tremor.cancel_command_b.x")
+    with zipfile.ZipFile(ssp_path(fmi)) as z:
+        for model in ["MotionSource", "TremorImu", "TremorImuEstimator", "Manipulator"]:
+            assert z.read(f"resources/{model}.fmu") == (DIST / f"fmi{fmi}" / f"{model}.fmu").read_bytes()
+    # The actuator's group delay 2 zeta / w_n (100 Hz, damping 0.7) plus two samples.
+    assert abs(parameters(fmi)["cancel.lead"] - (1.4 / (2 * np.pi * 100) + 2e-3)) < 1e-12
+
+
+@pytest.mark.parametrize("fmi", [2, 3])
+def test_ecos_cancel_chain(fmi):
+    rows = run_ecos(fmi)
+    check_stages(fmi, rows)
+    a = attenuation_db(rows)
+    print(f"ecos FMI {fmi}: attenuation of the tip's 6-16 Hz motion {a:.2f} dB")
+    assert a > DIRECT_DB, a
+    assert np.all(np.isfinite(np.column_stack([rows[("estimator", n)] for n in COMMAND])))
+
+
+def test_libcosim_cancel_chain_is_ecos_bit_for_bit():
+    rows = run_libcosim()
+    check_stages(2, rows)
+    a = attenuation_db(rows)
+    print(f"libcosim FMI 2: attenuation of the tip's 6-16 Hz motion {a:.2f} dB")
+    assert a > DIRECT_DB, a
+    e = run_ecos(2)
+    for k in recorded()["manipulator"]:
+        assert same_bits(rows[("manipulator", k)], e[("manipulator", k)]), k
+
+
+@pytest.mark.parametrize("fmi", [2, 3])
+def test_fmpy_cancel_chain_stage_by_stage(fmi):
+    """FMPy as the master of each stage in turn (simulate_fmu; one step of delay per stage, as
+    ecos per connection): MotionSource, TremorImu on its body outputs, the estimator on the
+    readings, the manipulator on the command. Bit-identical to ecos's run of the SSP."""
+    motion = fmpy.simulate_fmu(
+        str(DIST / f"fmi{fmi}" / "MotionSource.fmu"),
+        stop_time=STEPS * H,
+        output_interval=H,
+        output=None,
+    )
+    body = [v.name for v in read_model_description(str(DIST / f"fmi{fmi}" / "MotionSource.fmu")).modelVariables if v.name.startswith("body.")]
+    imu = alone(fmi, "TremorImu", {n: motion[n] for n in body}, READINGS)
+    est = alone(fmi, "TremorImuEstimator", {n: imu[n] for n in READINGS}, COMMAND, parameters(fmi))
+    inputs = {f"command_b.{a}": est[f"tremor.cancel_command_b.{a}"] for a in XYZ}
+    inputs.update({f"instrument.tip_displacement_w.{a}": motion[f"truth.tip_displacement_w.{a}"] for a in XYZ})
+    inputs.update({f"instrument.attitude_wb.{c}": motion[f"body.attitude_wb.{c}"] for c in "wxyz"})
+    man = alone(fmi, "Manipulator", inputs, ACTUATOR_W + ACTUATOR_B)
+    rows = {("motion", n): motion[n] for n in TREMOR}
+    rows.update({("manipulator", n): man[n] for n in ACTUATOR_W})
+    a = attenuation_db(rows)
+    print(f"FMPy FMI {fmi} stage by stage: attenuation {a:.2f} dB")
+    assert a > DIRECT_DB, a
+    e = run_ecos(fmi)
+    for n in ACTUATOR_W:
+        assert same_bits(man[n], e[("manipulator", n)]), n
