@@ -3,7 +3,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="MotionSource"
-  guid="{319053bd-9b0a-346a-4272-942e7256d80b}"
+  guid="{8cd43cee-4f8e-7508-db18-b3f12f111811}"
   description="True motion of a hand-held instrument (rest, physiological tremor with or without voluntary motion, sine, chirp): the body kinematics TremorImu takes, and the true tool-tip displacement and tremor to score the estimate against"
   generationTool="tremor-imu-fmu 0.1.0"
   license="MIT OR Apache-2.0"
@@ -193,6 +193,18 @@
     <ScalarVariable name="truth.tremor_tip_displacement_w.z" valueReference="33" description="True tool-tip displacement in the tremor band: truth.tip_displacement_w through the estimator's band-pass (compare estimate.tremor_tip_displacement_w); value at the last internal sample at or before the communication point, z component" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- 35 -->
+    <ScalarVariable name="truth.tip_tremor_w.x" valueReference="34" description="The tremor part of the true tool-tip displacement, in {W}: scenarios 1 and 2 the tip position minus              its position under the voluntary motion alone (Tremor::tip_tremor_w_m), not filtered; scenarios 3 and 4              truth.tip_displacement_w; 0 at rest (score a tremor canceller against it); value at the last internal sample at or before the communication point, x component" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 36 -->
+    <ScalarVariable name="truth.tip_tremor_w.y" valueReference="35" description="The tremor part of the true tool-tip displacement, in {W}: scenarios 1 and 2 the tip position minus              its position under the voluntary motion alone (Tremor::tip_tremor_w_m), not filtered; scenarios 3 and 4              truth.tip_displacement_w; 0 at rest (score a tremor canceller against it); value at the last internal sample at or before the communication point, y component" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 37 -->
+    <ScalarVariable name="truth.tip_tremor_w.z" valueReference="36" description="The tremor part of the true tool-tip displacement, in {W}: scenarios 1 and 2 the tip position minus              its position under the voluntary motion alone (Tremor::tip_tremor_w_m), not filtered; scenarios 3 and 4              truth.tip_displacement_w; 0 at rest (score a tremor canceller against it); value at the last internal sample at or before the communication point, z component" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -215,6 +227,9 @@
       <Unknown index="32" dependencies=""/>
       <Unknown index="33" dependencies=""/>
       <Unknown index="34" dependencies=""/>
+      <Unknown index="35" dependencies=""/>
+      <Unknown index="36" dependencies=""/>
+      <Unknown index="37" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="16"/>
@@ -236,6 +251,9 @@
       <Unknown index="32"/>
       <Unknown index="33"/>
       <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -3,7 +3,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="TremorImuEstimator"
-  guid="{ab4dffee-d3c6-11ee-db9b-afd1d9903f57}"
+  guid="{c5302427-fc4e-b7e8-5f85-3af1b9c24df1}"
   description="All-accelerometer (6A) estimator of Ang, Khosla and Riviere: six accelerometer readings in, angular velocity, attitude and tool-tip (tremor) estimates out"
   generationTool="tremor-imu-fmu 0.1.0"
   license="MIT OR Apache-2.0"
@@ -381,23 +381,107 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 78 -->
-    <ScalarVariable name="status.missing" valueReference="77" description="Channels whose reading is NaN (missing), bit i set for channel i of eq. (18): 1 a1x, 2 a1z, 4 a2y, 8 a2z, 16 a3x, 32 a3y; value of the last update" causality="output" variability="discrete">
-      <Integer min="0" max="2147483647"/>
+    <ScalarVariable name="cancel.lead" valueReference="77" description="How far beyond the next sample tremor.cancel_command_b predicts the tremor: the delay of what follows (the manipulator's group delay 2 zeta / w_n, 2.23 ms for 100 Hz and damping 0.7, plus one sample T per step of delay a co-simulation master adds between the readings and the manipulator)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0" max="1.0" start="0.0022281692032865346"/>
     </ScalarVariable>
     <!-- 79 -->
-    <ScalarVariable name="status.saturated" valueReference="78" description="Channels whose reading is at or beyond screening.range, bit i set for channel i of eq. (18): 1 a1x, 2 a1z, 4 a2y, 8 a2z, 16 a3x, 32 a3y; value of the last update" causality="output" variability="discrete">
-      <Integer min="0" max="2147483647"/>
+    <ScalarVariable name="cancel.amplitude_floor" valueReference="78" description="Tremor amplitude (of the band-passed displacement) below which the WFLC's frequency update is attenuated, so that with no tremor the frequency holds (about a fiftieth of the smallest tremor to track)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="1e-12" max="1.0" start="5e-7"/>
     </ScalarVariable>
     <!-- 80 -->
-    <ScalarVariable name="status.stuck" valueReference="79" description="Channels whose reading is stuck, bit i set for channel i of eq. (18): 1 a1x, 2 a1z, 4 a2y, 8 a2z, 16 a3x, 32 a3y; value of the last update" causality="output" variability="discrete">
-      <Integer min="0" max="2147483647"/>
+    <ScalarVariable name="cancel.time_constant" valueReference="79" description="Envelope time constant tau of the WFLC-FLC adaptation: weight gain mu = 2 T / tau, frequency gain mu^2 / 2 (damping 1/sqrt(2)), bias gain mu / 10 (tremor_imu::tremor::WflcConfig::with_time_constant)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.001" max="1000.0" start="0.5"/>
     </ScalarVariable>
     <!-- 81 -->
-    <ScalarVariable name="status.data_valid" valueReference="80" description="True when no reading of the last update was replaced (status.missing, status.saturated and status.stuck all 0)" causality="output" variability="discrete">
-      <Boolean/>
+    <ScalarVariable name="cancel.initial_frequency" valueReference="80" description="Tremor frequency of the WFLC at the first sample" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Hz" min="0.1" max="1000.0" start="10.0"/>
     </ScalarVariable>
     <!-- 82 -->
-    <ScalarVariable name="status.replaced_samples" valueReference="81" description="Number of samples since the start in which at least one reading was replaced (saturates at 2^31-1)" causality="output" variability="discrete">
+    <ScalarVariable name="cancel.frequency_min" valueReference="81" description="Lower end of the band the tracked frequency is clamped to" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Hz" min="0.1" max="1000.0" start="6.0"/>
+    </ScalarVariable>
+    <!-- 83 -->
+    <ScalarVariable name="cancel.frequency_max" valueReference="82" description="Upper end of the band the tracked frequency is clamped to (below Nyquist)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Hz" min="0.1" max="1000.0" start="16.0"/>
+    </ScalarVariable>
+    <!-- 84 -->
+    <ScalarVariable name="tremor.frequency_b.x" valueReference="83" description="Tremor frequency tracked by the WFLC on each axis of {B} (on estimate.tremor_tip_displacement_b); value of the last internal sample at or before the communication point, x component" causality="output" variability="continuous">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <!-- 85 -->
+    <ScalarVariable name="tremor.frequency_b.y" valueReference="84" description="Tremor frequency tracked by the WFLC on each axis of {B} (on estimate.tremor_tip_displacement_b); value of the last internal sample at or before the communication point, y component" causality="output" variability="continuous">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <!-- 86 -->
+    <ScalarVariable name="tremor.frequency_b.z" valueReference="85" description="Tremor frequency tracked by the WFLC on each axis of {B} (on estimate.tremor_tip_displacement_b); value of the last internal sample at or before the communication point, z component" causality="output" variability="continuous">
+      <Real unit="Hz"/>
+    </ScalarVariable>
+    <!-- 87 -->
+    <ScalarVariable name="tremor.amplitude_b.x" valueReference="86" description="Tremor amplitude (zero to peak of the fundamental, before the band-pass) on each axis of {B}; value of the last internal sample at or before the communication point, x component" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 88 -->
+    <ScalarVariable name="tremor.amplitude_b.y" valueReference="87" description="Tremor amplitude (zero to peak of the fundamental, before the band-pass) on each axis of {B}; value of the last internal sample at or before the communication point, y component" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 89 -->
+    <ScalarVariable name="tremor.amplitude_b.z" valueReference="88" description="Tremor amplitude (zero to peak of the fundamental, before the band-pass) on each axis of {B}; value of the last internal sample at or before the communication point, z component" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 90 -->
+    <ScalarVariable name="tremor.estimate_b.x" valueReference="89" description="Zero-phase tremor displacement of the tool tip in {B} at this sample: the FLC fit of the band-passed output mapped back through the band-pass's response at the tracked frequency (no phase lead); value of the last internal sample at or before the communication point, x component" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 91 -->
+    <ScalarVariable name="tremor.estimate_b.y" valueReference="90" description="Zero-phase tremor displacement of the tool tip in {B} at this sample: the FLC fit of the band-passed output mapped back through the band-pass's response at the tracked frequency (no phase lead); value of the last internal sample at or before the communication point, y component" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 92 -->
+    <ScalarVariable name="tremor.estimate_b.z" valueReference="91" description="Zero-phase tremor displacement of the tool tip in {B} at this sample: the FLC fit of the band-passed output mapped back through the band-pass's response at the tracked frequency (no phase lead); value of the last internal sample at or before the communication point, z component" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 93 -->
+    <ScalarVariable name="tremor.estimate_w.x" valueReference="92" description="tremor.estimate_b rotated into {W} by the estimated attitude estimate.attitude_wb; value of the last internal sample at or before the communication point, x component" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 94 -->
+    <ScalarVariable name="tremor.estimate_w.y" valueReference="93" description="tremor.estimate_b rotated into {W} by the estimated attitude estimate.attitude_wb; value of the last internal sample at or before the communication point, y component" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 95 -->
+    <ScalarVariable name="tremor.estimate_w.z" valueReference="94" description="tremor.estimate_b rotated into {W} by the estimated attitude estimate.attitude_wb; value of the last internal sample at or before the communication point, z component" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 96 -->
+    <ScalarVariable name="tremor.cancel_command_b.x" valueReference="95" description="Displacement command in {B} for a tip manipulator: minus the zero-phase tremor estimate cancel.lead after the next sample; never NaN (a bad input adapts nothing and the command continues from the fit); value of the last internal sample at or before the communication point, x component" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 97 -->
+    <ScalarVariable name="tremor.cancel_command_b.y" valueReference="96" description="Displacement command in {B} for a tip manipulator: minus the zero-phase tremor estimate cancel.lead after the next sample; never NaN (a bad input adapts nothing and the command continues from the fit); value of the last internal sample at or before the communication point, y component" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 98 -->
+    <ScalarVariable name="tremor.cancel_command_b.z" valueReference="97" description="Displacement command in {B} for a tip manipulator: minus the zero-phase tremor estimate cancel.lead after the next sample; never NaN (a bad input adapts nothing and the command continues from the fit); value of the last internal sample at or before the communication point, z component" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- 99 -->
+    <ScalarVariable name="status.missing" valueReference="98" description="Channels whose reading is NaN (missing), bit i set for channel i of eq. (18): 1 a1x, 2 a1z, 4 a2y, 8 a2z, 16 a3x, 32 a3y; value of the last update" causality="output" variability="discrete">
+      <Integer min="0" max="2147483647"/>
+    </ScalarVariable>
+    <!-- 100 -->
+    <ScalarVariable name="status.saturated" valueReference="99" description="Channels whose reading is at or beyond screening.range, bit i set for channel i of eq. (18): 1 a1x, 2 a1z, 4 a2y, 8 a2z, 16 a3x, 32 a3y; value of the last update" causality="output" variability="discrete">
+      <Integer min="0" max="2147483647"/>
+    </ScalarVariable>
+    <!-- 101 -->
+    <ScalarVariable name="status.stuck" valueReference="100" description="Channels whose reading is stuck, bit i set for channel i of eq. (18): 1 a1x, 2 a1z, 4 a2y, 8 a2z, 16 a3x, 32 a3y; value of the last update" causality="output" variability="discrete">
+      <Integer min="0" max="2147483647"/>
+    </ScalarVariable>
+    <!-- 102 -->
+    <ScalarVariable name="status.data_valid" valueReference="101" description="True when no reading of the last update was replaced (status.missing, status.saturated and status.stuck all 0)" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- 103 -->
+    <ScalarVariable name="status.replaced_samples" valueReference="102" description="Number of samples since the start in which at least one reading was replaced (saturates at 2^31-1)" causality="output" variability="discrete">
       <Integer min="0" max="2147483647"/>
     </ScalarVariable>
   </ModelVariables>
@@ -440,11 +524,26 @@
       <Unknown index="75" dependencies=""/>
       <Unknown index="76" dependencies=""/>
       <Unknown index="77" dependencies=""/>
-      <Unknown index="78" dependencies=""/>
-      <Unknown index="79" dependencies=""/>
-      <Unknown index="80" dependencies=""/>
-      <Unknown index="81" dependencies=""/>
-      <Unknown index="82" dependencies=""/>
+      <Unknown index="84" dependencies=""/>
+      <Unknown index="85" dependencies=""/>
+      <Unknown index="86" dependencies=""/>
+      <Unknown index="87" dependencies=""/>
+      <Unknown index="88" dependencies=""/>
+      <Unknown index="89" dependencies=""/>
+      <Unknown index="90" dependencies=""/>
+      <Unknown index="91" dependencies=""/>
+      <Unknown index="92" dependencies=""/>
+      <Unknown index="93" dependencies=""/>
+      <Unknown index="94" dependencies=""/>
+      <Unknown index="95" dependencies=""/>
+      <Unknown index="96" dependencies=""/>
+      <Unknown index="97" dependencies=""/>
+      <Unknown index="98" dependencies=""/>
+      <Unknown index="99" dependencies=""/>
+      <Unknown index="100" dependencies=""/>
+      <Unknown index="101" dependencies=""/>
+      <Unknown index="102" dependencies=""/>
+      <Unknown index="103" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="41"/>
@@ -484,11 +583,26 @@
       <Unknown index="75"/>
       <Unknown index="76"/>
       <Unknown index="77"/>
-      <Unknown index="78"/>
-      <Unknown index="79"/>
-      <Unknown index="80"/>
-      <Unknown index="81"/>
-      <Unknown index="82"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
+      <Unknown index="93"/>
+      <Unknown index="94"/>
+      <Unknown index="95"/>
+      <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="99"/>
+      <Unknown index="100"/>
+      <Unknown index="101"/>
+      <Unknown index="102"/>
+      <Unknown index="103"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -3,7 +3,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="MotionSource"
-  instantiationToken="{319053bd-9b0a-346a-4272-942e7256d80b}"
+  instantiationToken="{8cd43cee-4f8e-7508-db18-b3f12f111811}"
   description="True motion of a hand-held instrument (rest, physiological tremor with or without voluntary motion, sine, chirp): the body kinematics TremorImu takes, and the true tool-tip displacement and tremor to score the estimate against"
   generationTool="tremor-imu-fmu 0.1.0"
   license="MIT OR Apache-2.0"
@@ -105,6 +105,9 @@
     <Float64 name="truth.tremor_tip_displacement_w.x" valueReference="31" description="True tool-tip displacement in the tremor band: truth.tip_displacement_w through the estimator's band-pass (compare estimate.tremor_tip_displacement_w); value at the last internal sample at or before the communication point, x component" causality="output" variability="continuous" declaredType="Length"/>
     <Float64 name="truth.tremor_tip_displacement_w.y" valueReference="32" description="True tool-tip displacement in the tremor band: truth.tip_displacement_w through the estimator's band-pass (compare estimate.tremor_tip_displacement_w); value at the last internal sample at or before the communication point, y component" causality="output" variability="continuous" declaredType="Length"/>
     <Float64 name="truth.tremor_tip_displacement_w.z" valueReference="33" description="True tool-tip displacement in the tremor band: truth.tip_displacement_w through the estimator's band-pass (compare estimate.tremor_tip_displacement_w); value at the last internal sample at or before the communication point, z component" causality="output" variability="continuous" declaredType="Length"/>
+    <Float64 name="truth.tip_tremor_w.x" valueReference="34" description="The tremor part of the true tool-tip displacement, in {W}: scenarios 1 and 2 the tip position minus              its position under the voluntary motion alone (Tremor::tip_tremor_w_m), not filtered; scenarios 3 and 4              truth.tip_displacement_w; 0 at rest (score a tremor canceller against it); value at the last internal sample at or before the communication point, x component" causality="output" variability="continuous" declaredType="Length"/>
+    <Float64 name="truth.tip_tremor_w.y" valueReference="35" description="The tremor part of the true tool-tip displacement, in {W}: scenarios 1 and 2 the tip position minus              its position under the voluntary motion alone (Tremor::tip_tremor_w_m), not filtered; scenarios 3 and 4              truth.tip_displacement_w; 0 at rest (score a tremor canceller against it); value at the last internal sample at or before the communication point, y component" causality="output" variability="continuous" declaredType="Length"/>
+    <Float64 name="truth.tip_tremor_w.z" valueReference="36" description="The tremor part of the true tool-tip displacement, in {W}: scenarios 1 and 2 the tip position minus              its position under the voluntary motion alone (Tremor::tip_tremor_w_m), not filtered; scenarios 3 and 4              truth.tip_displacement_w; 0 at rest (score a tremor canceller against it); value at the last internal sample at or before the communication point, z component" causality="output" variability="continuous" declaredType="Length"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="15" dependencies=""/>
@@ -126,6 +129,9 @@
     <Output valueReference="31" dependencies=""/>
     <Output valueReference="32" dependencies=""/>
     <Output valueReference="33" dependencies=""/>
+    <Output valueReference="34" dependencies=""/>
+    <Output valueReference="35" dependencies=""/>
+    <Output valueReference="36" dependencies=""/>
     <InitialUnknown valueReference="15"/>
     <InitialUnknown valueReference="16"/>
     <InitialUnknown valueReference="17"/>
@@ -145,5 +151,8 @@
     <InitialUnknown valueReference="31"/>
     <InitialUnknown valueReference="32"/>
     <InitialUnknown valueReference="33"/>
+    <InitialUnknown valueReference="34"/>
+    <InitialUnknown valueReference="35"/>
+    <InitialUnknown valueReference="36"/>
   </ModelStructure>
 </fmiModelDescription>

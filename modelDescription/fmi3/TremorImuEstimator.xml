@@ -3,7 +3,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="TremorImuEstimator"
-  instantiationToken="{ab4dffee-d3c6-11ee-db9b-afd1d9903f57}"
+  instantiationToken="{c5302427-fc4e-b7e8-5f85-3af1b9c24df1}"
   description="All-accelerometer (6A) estimator of Ang, Khosla and Riviere: six accelerometer readings in, angular velocity, attitude and tool-tip (tremor) estimates out"
   generationTool="tremor-imu-fmu 0.1.0"
   license="MIT OR Apache-2.0"
@@ -161,11 +161,32 @@
     <Float64 name="estimate.tremor_tip_displacement_b.x" valueReference="74" description="Tool-tip displacement in the tremor band in the instrument frame {B} (estimate.tremor_tip_displacement_w rotated by the inverse attitude): what a tool-mounted manipulator cancels; does not depend on a yaw offset; value of the last internal sample at or before the communication point, x component" causality="output" variability="continuous" declaredType="Length"/>
     <Float64 name="estimate.tremor_tip_displacement_b.y" valueReference="75" description="Tool-tip displacement in the tremor band in the instrument frame {B} (estimate.tremor_tip_displacement_w rotated by the inverse attitude): what a tool-mounted manipulator cancels; does not depend on a yaw offset; value of the last internal sample at or before the communication point, y component" causality="output" variability="continuous" declaredType="Length"/>
     <Float64 name="estimate.tremor_tip_displacement_b.z" valueReference="76" description="Tool-tip displacement in the tremor band in the instrument frame {B} (estimate.tremor_tip_displacement_w rotated by the inverse attitude): what a tool-mounted manipulator cancels; does not depend on a yaw offset; value of the last internal sample at or before the communication point, z component" causality="output" variability="continuous" declaredType="Length"/>
-    <Int32 name="status.missing" valueReference="77" description="Channels whose reading is NaN (missing), bit i set for channel i of eq. (18): 1 a1x, 2 a1z, 4 a2y, 8 a2z, 16 a3x, 32 a3y; value of the last update" causality="output" variability="discrete" min="0"/>
-    <Int32 name="status.saturated" valueReference="78" description="Channels whose reading is at or beyond screening.range, bit i set for channel i of eq. (18): 1 a1x, 2 a1z, 4 a2y, 8 a2z, 16 a3x, 32 a3y; value of the last update" causality="output" variability="discrete" min="0"/>
-    <Int32 name="status.stuck" valueReference="79" description="Channels whose reading is stuck, bit i set for channel i of eq. (18): 1 a1x, 2 a1z, 4 a2y, 8 a2z, 16 a3x, 32 a3y; value of the last update" causality="output" variability="discrete" min="0"/>
-    <Boolean name="status.data_valid" valueReference="80" description="True when no reading of the last update was replaced (status.missing, status.saturated and status.stuck all 0)" causality="output" variability="discrete"/>
-    <Int32 name="status.replaced_samples" valueReference="81" description="Number of samples since the start in which at least one reading was replaced (saturates at 2^31-1)" causality="output" variability="discrete" min="0"/>
+    <Float64 name="cancel.lead" valueReference="77" description="How far beyond the next sample tremor.cancel_command_b predicts the tremor: the delay of what follows (the manipulator's group delay 2 zeta / w_n, 2.23 ms for 100 Hz and damping 0.7, plus one sample T per step of delay a co-simulation master adds between the readings and the manipulator)" causality="parameter" variability="fixed" initial="exact" declaredType="Time" min="0.0" max="1.0" start="0.0022281692032865346"/>
+    <Float64 name="cancel.amplitude_floor" valueReference="78" description="Tremor amplitude (of the band-passed displacement) below which the WFLC's frequency update is attenuated, so that with no tremor the frequency holds (about a fiftieth of the smallest tremor to track)" causality="parameter" variability="fixed" initial="exact" declaredType="Length" min="1e-12" max="1.0" start="5e-7"/>
+    <Float64 name="cancel.time_constant" valueReference="79" description="Envelope time constant tau of the WFLC-FLC adaptation: weight gain mu = 2 T / tau, frequency gain mu^2 / 2 (damping 1/sqrt(2)), bias gain mu / 10 (tremor_imu::tremor::WflcConfig::with_time_constant)" causality="parameter" variability="fixed" initial="exact" declaredType="Time" min="0.001" max="1000.0" start="0.5"/>
+    <Float64 name="cancel.initial_frequency" valueReference="80" description="Tremor frequency of the WFLC at the first sample" causality="parameter" variability="fixed" initial="exact" declaredType="Frequency" min="0.1" max="1000.0" start="10.0"/>
+    <Float64 name="cancel.frequency_min" valueReference="81" description="Lower end of the band the tracked frequency is clamped to" causality="parameter" variability="fixed" initial="exact" declaredType="Frequency" min="0.1" max="1000.0" start="6.0"/>
+    <Float64 name="cancel.frequency_max" valueReference="82" description="Upper end of the band the tracked frequency is clamped to (below Nyquist)" causality="parameter" variability="fixed" initial="exact" declaredType="Frequency" min="0.1" max="1000.0" start="16.0"/>
+    <Float64 name="tremor.frequency_b.x" valueReference="83" description="Tremor frequency tracked by the WFLC on each axis of {B} (on estimate.tremor_tip_displacement_b); value of the last internal sample at or before the communication point, x component" causality="output" variability="continuous" declaredType="Frequency"/>
+    <Float64 name="tremor.frequency_b.y" valueReference="84" description="Tremor frequency tracked by the WFLC on each axis of {B} (on estimate.tremor_tip_displacement_b); value of the last internal sample at or before the communication point, y component" causality="output" variability="continuous" declaredType="Frequency"/>
+    <Float64 name="tremor.frequency_b.z" valueReference="85" description="Tremor frequency tracked by the WFLC on each axis of {B} (on estimate.tremor_tip_displacement_b); value of the last internal sample at or before the communication point, z component" causality="output" variability="continuous" declaredType="Frequency"/>
+    <Float64 name="tremor.amplitude_b.x" valueReference="86" description="Tremor amplitude (zero to peak of the fundamental, before the band-pass) on each axis of {B}; value of the last internal sample at or before the communication point, x component" causality="output" variability="continuous" declaredType="Length"/>
+    <Float64 name="tremor.amplitude_b.y" valueReference="87" description="Tremor amplitude (zero to peak of the fundamental, before the band-pass) on each axis of {B}; value of the last internal sample at or before the communication point, y component" causality="output" variability="continuous" declaredType="Length"/>
+    <Float64 name="tremor.amplitude_b.z" valueReference="88" description="Tremor amplitude (zero to peak of the fundamental, before the band-pass) on each axis of {B}; value of the last internal sample at or before the communication point, z component" causality="output" variability="continuous" declaredType="Length"/>
+    <Float64 name="tremor.estimate_b.x" valueReference="89" description="Zero-phase tremor displacement of the tool tip in {B} at this sample: the FLC fit of the band-passed output mapped back through the band-pass's response at the tracked frequency (no phase lead); value of the last internal sample at or before the communication point, x component" causality="output" variability="continuous" declaredType="Length"/>
+    <Float64 name="tremor.estimate_b.y" valueReference="90" description="Zero-phase tremor displacement of the tool tip in {B} at this sample: the FLC fit of the band-passed output mapped back through the band-pass's response at the tracked frequency (no phase lead); value of the last internal sample at or before the communication point, y component" causality="output" variability="continuous" declaredType="Length"/>
+    <Float64 name="tremor.estimate_b.z" valueReference="91" description="Zero-phase tremor displacement of the tool tip in {B} at this sample: the FLC fit of the band-passed output mapped back through the band-pass's response at the tracked frequency (no phase lead); value of the last internal sample at or before the communication point, z component" causality="output" variability="continuous" declaredType="Length"/>
+    <Float64 name="tremor.estimate_w.x" valueReference="92" description="tremor.estimate_b rotated into {W} by the estimated attitude estimate.attitude_wb; value of the last internal sample at or before the communication point, x component" causality="output" variability="continuous" declaredType="Length"/>
+    <Float64 name="tremor.estimate_w.y" valueReference="93" description="tremor.estimate_b rotated into {W} by the estimated attitude estimate.attitude_wb; value of the last internal sample at or before the communication point, y component" causality="output" variability="continuous" declaredType="Length"/>
+    <Float64 name="tremor.estimate_w.z" valueReference="94" description="tremor.estimate_b rotated into {W} by the estimated attitude estimate.attitude_wb; value of the last internal sample at or before the communication point, z component" causality="output" variability="continuous" declaredType="Length"/>
+    <Float64 name="tremor.cancel_command_b.x" valueReference="95" description="Displacement command in {B} for a tip manipulator: minus the zero-phase tremor estimate cancel.lead after the next sample; never NaN (a bad input adapts nothing and the command continues from the fit); value of the last internal sample at or before the communication point, x component" causality="output" variability="continuous" declaredType="Length"/>
+    <Float64 name="tremor.cancel_command_b.y" valueReference="96" description="Displacement command in {B} for a tip manipulator: minus the zero-phase tremor estimate cancel.lead after the next sample; never NaN (a bad input adapts nothing and the command continues from the fit); value of the last internal sample at or before the communication point, y component" causality="output" variability="continuous" declaredType="Length"/>
+    <Float64 name="tremor.cancel_command_b.z" valueReference="97" description="Displacement command in {B} for a tip manipulator: minus the zero-phase tremor estimate cancel.lead after the next sample; never NaN (a bad input adapts nothing and the command continues from the fit); value of the last internal sample at or before the communication point, z component" causality="output" variability="continuous" declaredType="Length"/>
+    <Int32 name="status.missing" valueReference="98" description="Channels whose reading is NaN (missing), bit i set for channel i of eq. (18): 1 a1x, 2 a1z, 4 a2y, 8 a2z, 16 a3x, 32 a3y; value of the last update" causality="output" variability="discrete" min="0"/>
+    <Int32 name="status.saturated" valueReference="99" description="Channels whose reading is at or beyond screening.range, bit i set for channel i of eq. (18): 1 a1x, 2 a1z, 4 a2y, 8 a2z, 16 a3x, 32 a3y; value of the last update" causality="output" variability="discrete" min="0"/>
+    <Int32 name="status.stuck" valueReference="100" description="Channels whose reading is stuck, bit i set for channel i of eq. (18): 1 a1x, 2 a1z, 4 a2y, 8 a2z, 16 a3x, 32 a3y; value of the last update" causality="output" variability="discrete" min="0"/>
+    <Boolean name="status.data_valid" valueReference="101" description="True when no reading of the last update was replaced (status.missing, status.saturated and status.stuck all 0)" causality="output" variability="discrete"/>
+    <Int32 name="status.replaced_samples" valueReference="102" description="Number of samples since the start in which at least one reading was replaced (saturates at 2^31-1)" causality="output" variability="discrete" min="0"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="40" dependencies=""/>
@@ -205,11 +226,26 @@
     <Output valueReference="74" dependencies=""/>
     <Output valueReference="75" dependencies=""/>
     <Output valueReference="76" dependencies=""/>
-    <Output valueReference="77" dependencies=""/>
-    <Output valueReference="78" dependencies=""/>
-    <Output valueReference="79" dependencies=""/>
-    <Output valueReference="80" dependencies=""/>
-    <Output valueReference="81" dependencies=""/>
+    <Output valueReference="83" dependencies=""/>
+    <Output valueReference="84" dependencies=""/>
+    <Output valueReference="85" dependencies=""/>
+    <Output valueReference="86" dependencies=""/>
+    <Output valueReference="87" dependencies=""/>
+    <Output valueReference="88" dependencies=""/>
+    <Output valueReference="89" dependencies=""/>
+    <Output valueReference="90" dependencies=""/>
+    <Output valueReference="91" dependencies=""/>
+    <Output valueReference="92" dependencies=""/>
+    <Output valueReference="93" dependencies=""/>
+    <Output valueReference="94" dependencies=""/>
+    <Output valueReference="95" dependencies=""/>
+    <Output valueReference="96" dependencies=""/>
+    <Output valueReference="97" dependencies=""/>
+    <Output valueReference="98" dependencies=""/>
+    <Output valueReference="99" dependencies=""/>
+    <Output valueReference="100" dependencies=""/>
+    <Output valueReference="101" dependencies=""/>
+    <Output valueReference="102" dependencies=""/>
     <InitialUnknown valueReference="40"/>
     <InitialUnknown valueReference="41"/>
     <InitialUnknown valueReference="42"/>
@@ -247,10 +283,25 @@
     <InitialUnknown valueReference="74"/>
     <InitialUnknown valueReference="75"/>
     <InitialUnknown valueReference="76"/>
-    <InitialUnknown valueReference="77"/>
-    <InitialUnknown valueReference="78"/>
-    <InitialUnknown valueReference="79"/>
-    <InitialUnknown valueReference="80"/>
-    <InitialUnknown valueReference="81"/>
+    <InitialUnknown valueReference="83"/>
+    <InitialUnknown valueReference="84"/>
+    <InitialUnknown valueReference="85"/>
+    <InitialUnknown valueReference="86"/>
+    <InitialUnknown valueReference="87"/>
+    <InitialUnknown valueReference="88"/>
+    <InitialUnknown valueReference="89"/>
+    <InitialUnknown valueReference="90"/>
+    <InitialUnknown valueReference="91"/>
+    <InitialUnknown valueReference="92"/>
+    <InitialUnknown valueReference="93"/>
+    <InitialUnknown valueReference="94"/>
+    <InitialUnknown valueReference="95"/>
+    <InitialUnknown valueReference="96"/>
+    <InitialUnknown valueReference="97"/>
+    <InitialUnknown valueReference="98"/>
+    <InitialUnknown valueReference="99"/>
+    <InitialUnknown valueReference="100"/>
+    <InitialUnknown valueReference="101"/>
+    <InitialUnknown valueReference="102"/>
   </ModelStructure>
 </fmiModelDescription>

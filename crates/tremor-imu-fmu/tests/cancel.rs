@@ -50,7 +50,7 @@ fn estimator_canceller_outputs_are_the_core_library_bit_for_bit() {
 
 /// NaN and out-of-range readings (a missing sample, a rail, a finite 1e6 m/s^2) on every channel
 /// at once and one at a time never reach the command: it stays finite, within 100 um, and equal to
-/// the core library's with the documented screening; the warning status is reported.
+/// the core library's with the documented screening; every bad row is counted as replaced.
 #[test]
 fn bad_readings_never_reach_the_command() {
     let mut readings = tremor_readings(2001, H, 5);
@@ -89,7 +89,11 @@ fn bad_readings_never_reach_the_command() {
                 "FMI {fmi}: step {k}: {c:?}"
             );
         }
-        assert!(warned >= 30, "FMI {fmi}: {warned} warnings");
+        // Every bad row was screened (replaced), and the FMU said so with a Warning.
+        let bad = (1000..readings.len()).filter(|k| k % 97 < 4).count() as i64;
+        let replaced = i.ints(&[fmu.vr("status.replaced_samples")], false)[0];
+        assert_eq!((replaced, reference.status()[4]), (bad, bad), "FMI {fmi}");
+        assert!(warned > 0, "FMI {fmi}: no Warning status");
         take_log();
     }
 }
