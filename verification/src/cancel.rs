@@ -16,6 +16,7 @@ use crate::scenario::T_S;
 use crate::signal::Welch;
 use crate::stats::sqrt_floor0;
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
+use std::cmp::Ordering::{Equal, Less};
 use tremor_imu::analysis::known_state;
 use tremor_imu::estimator::{AllAccelerometerEstimator, EstimatorConfig};
 use tremor_imu::filter::{BandPass, BandPassState};
@@ -303,7 +304,9 @@ pub fn settling_time_s(f: &[Vector3<f64>], from: usize, a: usize, f_true: f64) -
     if x.is_empty() {
         return f64::NAN;
     }
-    let last_out = x.iter().rposition(|v| !((v[a] - f_true).abs() <= tol));
+    // Outside the band, or NaN.
+    let inside = |v: &Vector3<f64>| matches!((v[a] - f_true).abs().partial_cmp(&tol), Some(Less | Equal));
+    let last_out = x.iter().rposition(|v| !inside(v));
     match last_out {
         None => 0.0,
         Some(k) => (k + 1) as f64 * T_S,

@@ -183,10 +183,8 @@ pub fn run(root: &Path, fmpy_out: Option<&Path>, r: &mut FmuResults) -> Result<(
     }
     let jobs2: Vec<Job> = plan2.iter().map(|p| p.2.clone()).collect();
     let got2 = fmi_crate::run_all(&jobs2)?;
-    let fmpy = match fmpy_out {
-        Some(out) => Some(run_python(root, out, &jobs1).and_then(|a| run_python(root, out, &jobs2).map(|b| (a, b)))),
-        None => None,
-    };
+    let fmpy =
+        fmpy_out.map(|out| run_python(root, out, &jobs1).and_then(|a| run_python(root, out, &jobs2).map(|b| (a, b))));
     let start = (cancel::SETTLE_S / crate::scenario::T_S).round() as usize;
     for (k, (label, i, _, core)) in plan1.iter().enumerate() {
         let key = sensors[*i].key();

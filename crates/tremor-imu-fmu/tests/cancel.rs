@@ -35,10 +35,10 @@ fn estimator_canceller_outputs_are_the_core_library_bit_for_bit() {
         let n = cancel_names().len();
         let want = |r: &EstimatorReference| r.outputs()[r.outputs().len() - n..].to_vec();
         assert_eq!(bits(&i.reals(&out_vr)), bits(&want(&reference)), "FMI {fmi}: sample 0");
-        for k in 1..readings.len() {
-            assert_eq!(i.set_real(&in_vr, &readings[k]), OK);
+        for (k, r) in readings.iter().enumerate().skip(1) {
+            assert_eq!(i.set_real(&in_vr, r), OK);
             assert_eq!(i.do_step((k - 1) as f64 * H, H), OK);
-            reference.step(&readings[k], 1);
+            reference.step(r, 1);
             assert_eq!(bits(&i.reals(&out_vr)), bits(&want(&reference)), "FMI {fmi}: step {k}");
         }
         let f = i.reals(&[fmu.vr("tremor.frequency_b.x")])[0];
@@ -75,12 +75,12 @@ fn bad_readings_never_reach_the_command() {
         let mut reference = EstimatorReference::new(&readings[0]);
         let n = cancel_names().len();
         let mut warned = 0;
-        for k in 1..readings.len() {
-            assert_eq!(i.set_real(&in_vr, &readings[k]), OK);
+        for (k, r) in readings.iter().enumerate().skip(1) {
+            assert_eq!(i.set_real(&in_vr, r), OK);
             let st = i.do_step((k - 1) as f64 * H, H);
             assert!(matches!(st, OK | WARNING), "FMI {fmi}: step {k}: {st}");
             warned += (st == WARNING) as usize;
-            reference.step(&readings[k], 1);
+            reference.step(r, 1);
             let o = reference.outputs();
             assert_eq!(bits(&i.reals(&out_vr)), bits(&o[o.len() - n..]), "FMI {fmi}: step {k}");
             let c = i.reals(&cmd);
