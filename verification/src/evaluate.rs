@@ -125,6 +125,7 @@ pub fn evaluate(
     bandwidth(&mut cx);
     tremor(&mut cx);
     drift::drift(&mut cx);
+    cancellation::cancel(&mut cx);
     fmu_checks(&mut cx);
     let (mut report, plots) = assemble(cx);
     let start = std::time::Instant::now();
@@ -137,6 +138,9 @@ pub fn evaluate(
 
 #[path = "evaluate_drift.rs"]
 mod drift;
+
+#[path = "evaluate_cancel.rs"]
+mod cancellation;
 
 fn configurations(cx: &mut Ctx) {
     let n = cx.cfg.mc_trials;

@@ -6,6 +6,7 @@
 #![allow(clippy::needless_range_loop, clippy::type_complexity, clippy::too_many_arguments)]
 
 pub mod browser;
+pub mod cancel;
 pub mod compare;
 pub mod config;
 pub mod context;
@@ -13,6 +14,7 @@ pub mod credibility;
 pub mod evaluate;
 pub mod fmi_crate;
 pub mod fmu;
+pub mod fmu_cancel;
 pub mod fmu_jobs;
 pub mod identification;
 pub mod reference;

@@ -56,9 +56,17 @@ fn vr(t: &Table, name: &str) -> u32 {
         .vr
 }
 
-/// Inputs at time `t` along the paper's tremor: kinematics (TremorImu) or ideal readings.
+/// Inputs at time `t` along the paper's tremor: kinematics (TremorImu), ideal readings
+/// (TremorImuEstimator), or a 10 Hz command on the true tip (Manipulator).
 fn inputs(model: &str, t: f64) -> Vec<f64> {
-    inputs_of(model, &Tremor::paper_default().state(t))
+    let s = Tremor::paper_default().state(t);
+    if model == "Manipulator" {
+        // command_b, instrument.tip_displacement_w, instrument.attitude_wb
+        let (p, q) = (s.position_w_m, s.attitude_wb);
+        let c = 20e-6 * (62.8 * t).sin();
+        return vec![c, -c, 0.5 * c, p.x, p.y, p.z, q.w, q.i, q.j, q.k];
+    }
+    inputs_of(model, &s)
 }
 
 unsafe extern "C" fn log3(
@@ -156,4 +164,9 @@ fn tremor_imu_every_effect_does_not_allocate() {
 fn tremor_imu_estimator_does_not_allocate() {
     check("TremorImuEstimator", &[], "paper estimator", 2.0);
     check("TremorImuEstimator", &compensated(), "compensated estimator", 2.0);
+}
+
+#[test]
+fn manipulator_does_not_allocate() {
+    check("Manipulator", &[], "default actuator", 2.0);
 }
