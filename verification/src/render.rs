@@ -268,31 +268,7 @@ pub fn html(r: &Report, p: &Plots) -> String {
         s.push_str(&c.to_html());
     }
     s.push_str("<h2>Tremor cancellation: residual spectrum of the tip (R-CANCEL)</h2>");
-    if !p.cancel.is_empty() {
-        let series: Vec<Series> = p.cancel.iter().map(|(l, f, y)| Series { label: l, x: f, y }).collect();
-        let xa = Axis::fit(p.cancel.iter().flat_map(|x| x.1.iter().copied()), true);
-        let ya = Axis::fit(
-            p.cancel
-                .iter()
-                .flat_map(|x| x.2.iter().copied())
-                .filter(|v| v.is_finite() && *v > 1e-6),
-            true,
-        );
-        let _ = write!(
-            s,
-            "<figure>{}</figure>",
-            line_chart(
-                "Tip motion in 6-16 Hz with and without cancellation (3-D, after 10 s)",
-                "frequency (Hz)",
-                "um/sqrt(Hz)",
-                xa,
-                ya,
-                &series,
-                &[(6.0, 16.0, "6-16 Hz")],
-                &[]
-            )
-        );
-    }
+    s.push_str(&plot_figure("cancel", p));
     s.push_str(
         "<h2 id=\"checks\">Evidence checks</h2><table><tr><th>Check</th><th>Requirement</th><th>Passed</th><th>Detail</th></tr>",
     );

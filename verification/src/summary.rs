@@ -606,6 +606,27 @@ pub fn plot_svg(key: &str, p: &Plots) -> Option<String> {
                 &[(1.0, "1 deg"), (0.25, "0.25 deg")],
             )
         }),
+        "cancel" => (!p.cancel.is_empty()).then(|| {
+            let series: Vec<Series> = p.cancel.iter().map(|(l, f, y)| Series { label: l, x: f, y }).collect();
+            let xa = Axis::fit(p.cancel.iter().flat_map(|x| x.1.iter().copied()), true);
+            let ya = Axis::fit(
+                p.cancel
+                    .iter()
+                    .flat_map(|x| x.2.iter().copied())
+                    .filter(|v| v.is_finite() && *v > 1e-6),
+                true,
+            );
+            line_chart(
+                "Tip motion in 6-16 Hz with and without cancellation (3-D, after 10 s)",
+                "frequency (Hz)",
+                "um/sqrt(Hz)",
+                xa,
+                ya,
+                &series,
+                &[(6.0, 16.0, "6-16 Hz")],
+                &[],
+            )
+        }),
         _ => None,
     }
 }
