@@ -109,7 +109,8 @@ def run_job(job):
         "id": job["id"],
         "seed": job["seed"],
         # As the native Monte Carlo of design.rs: the instrument frame of the estimator's own
-        # attitude (the per-axis figure a drift-bounded estimator gives), and the world frame.
+        # attitude, and the world frame (the design figure: the designs' start values name the
+        # drift-bounded estimator, estimator.variant = 3, whose attitude stays level).
         "band_power_m2": [band_power(tip_b[:, a], t_s) for a in range(3)],
         "band_power_world_m2": [band_power(tip_w[:, a], t_s) for a in range(3)],
         "digest": digest.hexdigest(),
@@ -145,16 +146,20 @@ def run_dask(jobs, client):
 
 
 def summarise(results):
-    """Per design: RMS of the mean band power and the upper 95 % bound (normal), um."""
-    out = {}
-    for r in results:
-        out.setdefault(r["id"], []).append(r["band_power_m2"])
+    """Per design: RMS of the mean band power and the upper 95 % bound (normal), um, of the
+    world frame (the design figure) and of the instrument frame."""
     summary = {}
-    for k, p in out.items():
-        p = np.asarray(p)
-        m = p.mean(axis=0)
-        hi = m + 1.96 * p.std(axis=0, ddof=1) / np.sqrt(len(p)) if len(p) > 1 else m
-        summary[k] = {"runs": len(p), "rms_um": (np.sqrt(m) * 1e6).tolist(), "upper95_um": (np.sqrt(hi) * 1e6).tolist()}
+    for frame, key in (("", "band_power_world_m2"), ("instrument_", "band_power_m2")):
+        out = {}
+        for r in results:
+            out.setdefault(r["id"], []).append(r[key])
+        for k, p in out.items():
+            p = np.asarray(p)
+            m = p.mean(axis=0)
+            hi = m + 1.96 * p.std(axis=0, ddof=1) / np.sqrt(len(p)) if len(p) > 1 else m
+            s = summary.setdefault(k, {"runs": len(p)})
+            s[f"{frame}rms_um"] = (np.sqrt(m) * 1e6).tolist()
+            s[f"{frame}upper95_um"] = (np.sqrt(hi) * 1e6).tolist()
     return summary
 
 

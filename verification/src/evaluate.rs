@@ -125,12 +125,16 @@ pub fn evaluate(
     bandwidth(&mut cx);
     tremor(&mut cx);
     drift::drift(&mut cx);
+    design::design(&mut cx);
     fmu_checks(&mut cx);
     assemble(cx)
 }
 
 #[path = "evaluate_drift.rs"]
 mod drift;
+
+#[path = "evaluate_design.rs"]
+mod design;
 
 fn configurations(cx: &mut Ctx) {
     let n = cx.cfg.mc_trials;
@@ -1733,6 +1737,7 @@ fn assemble(cx: Ctx) -> (Report, Plots) {
                 criteria: acceptance.map(|a| a.criteria).unwrap_or_default(),
                 missing,
                 findings: findings.unwrap_or_default(),
+                design_of: r.design_of.clone(),
             }
         })
         .collect();

@@ -8,7 +8,7 @@ use tremor_imu::kinematics::{Trajectory, specific_forces};
 use tremor_imu::sensor::AccelerometerArray;
 
 /// The four orientations at rest: (name, roll, pitch, yaw), rad.
-const ORIENTATIONS: [(&str, f64, f64, f64); 4] = [
+pub(super) const ORIENTATIONS: [(&str, f64, f64, f64); 4] = [
     ("Z_B up", 0.0, 0.0, 0.0),
     ("Z_B horizontal", std::f64::consts::FRAC_PI_2, 0.0, 0.0),
     ("Z_B at 45 deg", 0.0, std::f64::consts::FRAC_PI_4, 0.3),

@@ -10,6 +10,7 @@ pub mod evaluate;
 pub mod fmi_crate;
 pub mod fmu;
 pub mod fmu_jobs;
+pub mod recommended;
 pub mod reference;
 pub mod register;
 pub mod render;

@@ -64,6 +64,10 @@ pub struct Requirement {
     /// says "natively and through the FMU").
     #[serde(default)]
     pub fmu: FmuEvidence,
+    /// The design column (issue 14): the paper-design requirement whose criterion this one
+    /// evaluates for the recommended design (`verification/recommended_design.json`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub design_of: Option<String>,
 }
 
 /// The role of the FMU evidence in a requirement's verdict.

@@ -11,6 +11,23 @@ fn fig_value(f: &Figure) -> String {
     }
 }
 
+/// The design column (issue 14): per requirement with a recommended-design column, its id and
+/// title, the paper design's verdict and the recommended design's (with the column's id).
+fn design_rows(r: &Report) -> Vec<[String; 4]> {
+    r.requirements
+        .iter()
+        .filter_map(|q| {
+            let base = r.requirements.iter().find(|b| Some(&b.id) == q.design_of.as_ref())?;
+            Some([
+                base.id.clone(),
+                base.title.clone(),
+                base.verdict.label().into(),
+                format!("{} ({})", q.verdict.label(), q.id),
+            ])
+        })
+        .collect()
+}
+
 /// The criteria a verdict was decided on and the missing evidence, one line each (Markdown and
 /// HTML alike).
 fn decision_lines(q: &RequirementResult) -> Vec<String> {
@@ -108,6 +125,16 @@ pub fn markdown(r: &Report) -> String {
             q.verdict.label().into()
         };
         let _ = writeln!(s, "| {} | {} | {} |", q.id, q.title, v);
+    }
+    let rows = design_rows(r);
+    if !rows.is_empty() {
+        let _ = writeln!(
+            s,
+            "\n## Verdicts by design\n\nThe paper's design (the register's requirement as verified) and the recommended design of the design study (`verification/recommended_design.json`, drift-bounded estimator).\n\n| Requirement | Title | Paper design | Recommended design |\n|---|---|---|---|"
+        );
+        for row in rows {
+            let _ = writeln!(s, "| {} |", row.join(" | "));
+        }
     }
     let _ = writeln!(
         s,
@@ -236,7 +263,20 @@ pub fn html(r: &Report, p: &Plots) -> String {
         }
         s.push_str("</ul></td></tr>");
     }
-    s.push_str("</table><h2>Table I comparison</h2>");
+    s.push_str("</table>");
+    let rows = design_rows(r);
+    if !rows.is_empty() {
+        s.push_str("<h2>Verdicts by design</h2><p>The paper's design (the register's requirement as verified) and the recommended design of the design study (verification/recommended_design.json, drift-bounded estimator).</p><table><tr><th>Requirement</th><th>Title</th><th>Paper design</th><th>Recommended design</th></tr>");
+        for row in rows {
+            s.push_str("<tr>");
+            for c in row {
+                let _ = write!(s, "<td>{}</td>", esc(&c));
+            }
+            s.push_str("</tr>");
+        }
+        s.push_str("</table>");
+    }
+    s.push_str("<h2>Table I comparison</h2>");
     let groups: Vec<(String, Vec<f64>, Option<(f64, f64)>)> = p
         .table1
         .iter()

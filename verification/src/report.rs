@@ -104,6 +104,10 @@ pub struct RequirementResult {
     pub missing: Vec<Missing>,
     /// What was found, with the numbers; disagreements and their causes.
     pub findings: Vec<String>,
+    /// The requirement of the paper's design whose column this one fills for the recommended
+    /// design ([`crate::register::Requirement::design_of`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub design_of: Option<String>,
 }
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]

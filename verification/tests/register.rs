@@ -102,3 +102,25 @@ fn quotes_come_from_the_paper() {
         }
     }
 }
+
+/// The design column (issue 14): every `design_of` names a requirement of the paper's design,
+/// and the resolution, bandwidth and drift requirements each have their recommended-design
+/// column.
+#[test]
+fn design_columns_name_paper_design_requirements() {
+    let r = Register::load().unwrap();
+    let columns: Vec<(&str, &str)> = r
+        .requirements
+        .iter()
+        .filter_map(|q| q.design_of.as_deref().map(|b| (b, q.id.as_str())))
+        .collect();
+    for (base, id) in &columns {
+        let b = r
+            .get(base)
+            .unwrap_or_else(|| panic!("{id}: design_of {base} is not in the register"));
+        assert!(b.design_of.is_none(), "{id}: {base} is itself a design column");
+    }
+    for base in ["R-RES-E2E", "R-RES-E2E-DB", "R-BW", "R-DRIFT-REST"] {
+        assert_eq!(columns.iter().filter(|(b, _)| *b == base).count(), 1, "{base}");
+    }
+}

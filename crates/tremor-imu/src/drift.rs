@@ -215,6 +215,59 @@ pub fn rate_random_walk_intensity(geometry: &Geometry, channel_variance: &[f64; 
     (p * d * p.transpose()).diagonal() * t_s
 }
 
+/// Tilt error of the loop attitude `q_c` (the published `attitude_wb`) at rest, white sensor
+/// noise only, from the linear model of the module documentation ("Error model", "Structure"
+/// item 1): per body axis `k` the error is `H_k c_k + (1 - H_k) n_k`, with
+/// `H_k = (Kp_k s + Ki_k) / (s^2 + Kp_k s + Ki_k)` at the natural frequency
+/// `w_k = 2 pi loop_frequency_hz * scale_k` ([`DriftCorrection::axis_scales`]).
+/// - Drive: `n_k` is the open-loop attitude error, the rate random walk of intensity `q_k`
+///   ([`rate_random_walk_intensity`], from the angular-acceleration noise `P_D^-1 D nu`)
+///   integrated once more; `(1 - H_k) / s^2 = 1 / (s^2 + Kp s + Ki)`, so its variance is
+///   `q_k / (4 zeta w_k^3)`.
+/// - Reference: `c_k` is the horizontal component of the fused specific force of eq. (14)
+///   (the loop's reference without the angular-acceleration term: at rest the weighted pair
+///   mean of the readings, per-sample variance `sum_i w_i^2 s_i^2`) over `G0`, white with the
+///   one-sided density `S_c = 2 T sigma_f^2 / G0^2`, through `|H_k|^2`, whose noise bandwidth
+///   is `int_0^inf |H_k(j 2 pi f)|^2 df = (w_k / 2)(zeta + 1 / (4 zeta))` (the second-order
+///   loop's noise bandwidth, F. M. Gardner, Phaselock Techniques, 3rd ed., Wiley 2005, ch. 2;
+///   checked by quadrature in the tests).
+///   The reference and the drive are uncorrelated: per axis pair the sum and the difference of
+///   the two readings (equal variances), which is why the loop leaves the `alpha x p` term out.
+///
+/// With gravity along body axis `j`, the tilt is the error about the two other axes: the
+/// reference of axis `k` is the specific force along the third axis `m` (`e = f x up`).
+/// Returns the tilt variance, rad^2, for gravity along X_B, Y_B and Z_B. Yaw and the
+/// cross-correlation of the axes' drives (off-diagonal `P_D^-1 D P_D^-T`, which enters only an
+/// oblique orientation) are outside it; so is any motion.
+pub fn tilt_variance_at_rest(
+    c: &DriftCorrection,
+    geometry: &Geometry,
+    channel_variance: &[f64; 6],
+    t_s: f64,
+) -> [f64; 3] {
+    let q = rate_random_walk_intensity(geometry, channel_variance, t_s);
+    let scales = DriftCorrection::axis_scales(&q);
+    let zeta = c.loop_damping;
+    let pairs = crate::geometry::AXIS_PAIRS;
+    // Per-sample variance of the fused specific force per body axis (eq. 14's weights).
+    let force_variance = |d: usize| {
+        let (i, j) = pairs[d];
+        let vi = channel_variance[crate::Channel::of(i, d).expect("pair sensor sees its axis").index()];
+        let vj = channel_variance[crate::Channel::of(j, d).expect("pair sensor sees its axis").index()];
+        if vi + vj > 0.0 { vi * vj / (vi + vj) } else { 0.0 }
+    };
+    let axis = |k: usize, m: usize| {
+        let w = 2.0 * PI * c.loop_frequency_hz * scales[k];
+        let drive = q[k] / (4.0 * zeta * w.powi(3));
+        let s_c = 2.0 * t_s * force_variance(m) / (crate::G0 * crate::G0);
+        drive + s_c * 0.5 * w * (zeta + 0.25 / zeta)
+    };
+    std::array::from_fn(|j| {
+        let (k, m) = ((j + 1) % 3, (j + 2) % 3);
+        axis(k, m) + axis(m, k)
+    })
+}
+
 /// Plain-data state of the drift bounding (the loop rate is the estimator's `U_D`).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(bound(serialize = "T: Serialize", deserialize = "T: Deserialize<'de>"))]
@@ -319,6 +372,40 @@ mod tests {
         let q = rate_random_walk_intensity(&Geometry::paper_default(), &[3.85e-3; 6], 1e-3);
         assert!((q.x - 3.727e-3).abs() < 1e-6 && (q.y - q.x).abs() < 1e-12, "{q}");
         assert!((q.z - 0.2588).abs() < 1e-3, "{q}");
+    }
+
+    /// The paper's design: drive 3.73e-3 rad^2/s^3 on X_B and Y_B against 1.58e-6 rad^2 each
+    /// through the 1.5 Hz loop; reference 3.85e-6 (m/s^2)^2/Hz / G0^2 over a 5.0 Hz noise
+    /// bandwidth, 2.0e-7 rad^2 each: Z_B up 0.108 deg RMS (the README's measured 0.11-0.13).
+    #[test]
+    fn paper_tilt_variance_at_rest() {
+        let v = tilt_variance_at_rest(
+            &DriftCorrection::default(),
+            &Geometry::paper_default(),
+            &[3.85e-3; 6],
+            1e-3,
+        );
+        let w = 2.0 * PI * 1.5;
+        let zeta = std::f64::consts::FRAC_1_SQRT_2;
+        let per_axis = 3.727e-3 / (4.0 * zeta * w.powi(3))
+            + 2e-3 * 3.85e-3 / 2.0 / crate::G0.powi(2) * 0.5 * w * (zeta + 0.25 / zeta);
+        assert!((v[2] / (2.0 * per_axis) - 1.0).abs() < 1e-3, "{v:?} {per_axis}");
+        let deg = v[2].sqrt().to_degrees();
+        assert!((deg - 0.108).abs() < 2e-3, "{deg}");
+        // Z_B horizontal: the Z_B loop, 4.1 times faster, has the drive of the others and four
+        // times the reference noise.
+        assert!(v[0] > v[2] && v[0] < 1.5 * v[2], "{v:?}");
+        // The noise bandwidth of H by quadrature (midpoint, 0-2000 Hz, tail ~ Kp^2 / w^2).
+        let (kp, ki) = DriftCorrection::default().gains(1.0);
+        let df = 1e-3;
+        let bl: f64 = (0..2_000_000)
+            .map(|i| {
+                let s = Complex::new(0.0, 2.0 * PI * (i as f64 + 0.5) * df);
+                ((s * kp + ki) / (s * s + s * kp + ki)).norm_sqr() * df
+            })
+            .sum::<f64>()
+            + kp * kp / (4.0 * PI * PI * 2000.0);
+        assert!((bl / (0.5 * w * (zeta + 0.25 / zeta)) - 1.0).abs() < 1e-3, "{bl}");
     }
 
     /// The discrete F against the analog `X - G (1 - X)` at a few frequencies.

@@ -14,6 +14,7 @@
 //! - Channel order is the paper's eq. (18): `A = [a1x, a1z, a2y, a2z, a3x, a3y]`.
 
 pub mod analysis;
+pub mod design;
 pub mod drift;
 pub mod estimator;
 pub mod filter;

@@ -5,13 +5,17 @@
 //!    the back pair and the front sensor x axial baseline x front-suite setback x tip overhang,
 //!    under the constraints of [`Constraints`]. Each design gets the in-band tip noise of the
 //!    linearised model ([`tremor_imu::inband`]) per world axis in 8-12 Hz and 6-16 Hz, its
-//!    bandwidth and a tilt-error bound ([`tilt_bound_placeholder`]).
+//!    bandwidth and the tilt-error bound of the drift-bounded estimator from its loop's linear
+//!    model ([`DesignPoint::tilt_bound`], [`tremor_imu::drift::tilt_variance_at_rest`]).
 //! 2. Pareto set over (worst-axis 8-12 Hz noise, handle diameter, handle length, cost); its
 //!    designs that meet every requirement analytically (up to 64, cheapest and thinnest
-//!    first) are confirmed by a native Monte Carlo of the as-built estimator ([`monte_carlo`]).
-//! 3. Recommended: within the envelope of [`Constraints`], meeting every requirement on its
-//!    Monte Carlo upper 95 % bound, the cheapest, then the thinnest, then the one with the
-//!    most margin.
+//!    first) are confirmed by a native Monte Carlo through the drift-bounded estimator, the
+//!    product default ([`monte_carlo`]), and by tilt runs at rest ([`tilt_runs`]).
+//! 3. Recommended ([`recommend`]): within the envelope of [`Constraints`], meeting every
+//!    requirement on its Monte Carlo upper 95 % bound and its simulated tilt, the cheapest, then
+//!    the thinnest, then the one with the most margin. Its definition is checked in as
+//!    `verification/recommended_design.json` (the verification's design column reads it);
+//!    `cargo xtask design` fails when the study's choice and the file disagree.
 //!
 //! # Physical constraints (stated choices; see [`Constraints`])
 //! The anchor is Micron (R. A. MacLachlan, B. C. Becker, J. Cuevas Tabares, G. W. Podnar,
@@ -25,13 +29,16 @@
 //! envelope below is a choice, written down as such.
 
 use crate::{Result, root};
+use nalgebra::UnitQuaternion;
 use rayon::prelude::*;
 use rustfft::FftPlanner;
 use rustfft::num_complex::Complex;
 use serde_json::{Value, json};
 use std::f64::consts::PI;
 use std::time::Instant;
-use tremor_imu::estimator::{AllAccelerometerEstimator, BandPassConfig, EstimatorConfig, OmegaVariant};
+use tremor_imu::PaperClosure;
+use tremor_imu::design::{DesignPoint, DesignSpec, TILT_RUN_S, TILT_SETTLE_S, TiltBound};
+use tremor_imu::estimator::{AllAccelerometerEstimator, BandPassConfig, EstimatorConfig};
 use tremor_imu::filter::BandPass;
 use tremor_imu::geometry::Geometry;
 use tremor_imu::inband::{BandIntegrals, InbandModel};
@@ -39,7 +46,6 @@ use tremor_imu::kinematics::{BodyState, specific_forces};
 use tremor_imu::lanes::{F64x4, LANES, lane3, pack_readings};
 use tremor_imu::sensor::AccelerometerArray;
 use tremor_imu::sensor::catalogue::{CATALOGUE, CostClass, DEFAULT_NOISE_BANDWIDTH_PER_SAMPLE_RATE, Part};
-use tremor_imu::{G0, PaperClosure};
 
 /// The resolution requirement (R-RES-E2E): RMS of the tremor-band tip output in 8-12 Hz, m.
 pub const RESOLUTION_M: f64 = 1e-6;
@@ -53,6 +59,11 @@ pub const MIN_RANGE_G: f64 = 2.0;
 /// Seed base of the design Monte Carlo; run `r` of design number `i` is seeded
 /// `SEED_DESIGN_MC + (i << 20) + r`.
 pub const SEED_DESIGN_MC: u64 = 0xD351_0000_0000;
+/// Seed base of the tilt runs; orientation `o` of design number `i` is seeded
+/// `SEED_DESIGN_TILT + (i << 4) + o`.
+pub const SEED_DESIGN_TILT: u64 = 0xD352_0000_0000;
+/// The checked-in definition of the recommended design, relative to the repository root.
+pub const RECOMMENDED_FILE: &str = "verification/recommended_design.json";
 
 /// The sweep's grid and envelope (lengths in m).
 #[derive(Clone, Debug)]
@@ -123,8 +134,14 @@ pub struct Design {
     pub band_rms_8_12_m: [f64; 3],
     pub band_rms_6_16_m: [f64; 3],
     pub bandwidth_hz: f64,
+    /// Analytic tilt bound of the drift-bounded estimator.
     pub tilt: TiltBound,
+    /// Tilt runs at rest ([`tilt_runs`]), for the Monte Carlo-confirmed designs.
+    pub tilt_sim: Option<TiltSim>,
+    /// Monte Carlo through the drift-bounded estimator (the product default).
     pub monte_carlo: Option<McResult>,
+    /// The same runs through the paper's open-loop estimator (paper and recommended design).
+    pub monte_carlo_paper_estimator: Option<McResult>,
 }
 
 impl Design {
@@ -144,35 +161,47 @@ impl Design {
         10 * self.part.cost_class as u32 + self.part.packages_per_array()
     }
 
-    pub fn config(&self) -> EstimatorConfig {
-        EstimatorConfig {
-            sample_period_s: 1.0 / self.sample_rate_hz,
+    /// The design as the core library names it.
+    pub fn point(&self) -> DesignPoint {
+        DesignPoint {
+            part: self.part,
+            sample_rate_hz: self.sample_rate_hz,
             geometry: self.geometry,
-            omega_variant: OmegaVariant::Paper,
-            channel_noise_variance_mps2_sq: [self.channel_variance_mps2_sq; 6],
-            band_pass: BandPassConfig::default(),
-            initial: Default::default(),
-            // The paper's estimator, as the sweep was built and confirmed with; the
-            // drift-bounded default (issue 11) is the next step of the design study.
-            drift: None,
         }
+    }
+
+    /// The estimator the design is evaluated with: the product default
+    /// ([`DesignPoint::estimator_config`], drift-bounded) on this design.
+    pub fn config(&self) -> EstimatorConfig {
+        self.point().estimator_config()
     }
 
     fn noise_bandwidth_hz(&self) -> f64 {
         DEFAULT_NOISE_BANDWIDTH_PER_SAMPLE_RATE * self.sample_rate_hz
     }
 
+    /// Tilt max and RMS the verdict is taken on: simulated where there are tilt runs, else the
+    /// analytic bound.
+    pub fn tilt_deg(&self) -> (f64, f64) {
+        match &self.tilt_sim {
+            Some(t) => (t.max_deg, t.rms_deg),
+            None => (self.tilt.max_deg, self.tilt.rms_deg),
+        }
+    }
+
     /// Whether every requirement holds: resolution on the Monte Carlo upper bound where there
-    /// is one (else on the analytic figure), bandwidth, tilt, range.
+    /// is one (else on the analytic figure), bandwidth, tilt (simulated where simulated, else
+    /// analytic), range.
     pub fn meets(&self) -> Meets {
         let res = match &self.monte_carlo {
             Some(mc) => mc.upper95_8_12_m.iter().all(|&x| x < RESOLUTION_M),
             None => self.band_rms_8_12_m.iter().all(|&x| x < RESOLUTION_M),
         };
+        let (tmax, trms) = self.tilt_deg();
         Meets {
             resolution: res,
             bandwidth: self.bandwidth_hz > BANDWIDTH_HZ,
-            tilt: self.tilt.max_deg < TILT_MAX_DEG && self.tilt.rms_deg < TILT_RMS_DEG,
+            tilt: tmax < TILT_MAX_DEG && trms < TILT_RMS_DEG,
             range: self.part.range_g >= MIN_RANGE_G,
         }
     }
@@ -193,46 +222,69 @@ impl Meets {
     }
 }
 
-/// Tilt-error bound at rest, deg, and how it was obtained.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct TiltBound {
-    pub rms_deg: f64,
+/// Tilt runs at rest through the drift-bounded estimator: one run of [`TILT_RUN_S`] per
+/// orientation of [`TILT_ORIENTATIONS`], started from the true state, tilt error (angle between
+/// estimated and true Z_W in {B}, as R-DRIFT-REST) after [`TILT_SETTLE_S`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct TiltSim {
+    /// Per orientation: (max, RMS), deg.
+    pub per_orientation_deg: Vec<(f64, f64)>,
+    /// Worst over the orientations, deg.
     pub max_deg: f64,
-    pub crossover_hz: f64,
+    pub rms_deg: f64,
 }
 
-/// ANALYTIC PLACEHOLDER for the tilt bound of the drift-bounded estimator (issue 11, not
-/// merged when this was written): a second-order complementary filter on tilt, crossover
-/// `w_c`, damping `zeta = 1/sqrt 2`, at rest, white noise only.
-/// - Reference path: tilt from the horizontal fused specific force, `d tilt = d f_h / G0`,
-///   through `L = (2 zeta w_c s + w_c^2) / (s^2 + 2 zeta w_c s + w_c^2)`, whose noise
-///   bandwidth is `int |L|^2 df = (w_c / 2)(zeta + 1 / (4 zeta))`.
-/// - Integrated path: the angular acceleration noise integrated twice, through
-///   `H = s^2 / (...)`: `int S_alpha |H|^2 / w^4 df = S_alpha / (8 zeta w_c^3)`.
-///
-/// `sigma^2 = S_f (w_c / 2)(zeta + 1/(4 zeta)) / G0^2 + S_alpha / (8 zeta w_c^3)`, with the
-/// one-sided densities `S_f`, `S_alpha` of the worse tilt axis ([`InbandModel::white_density`]);
-/// `w_c` minimises it (`w_c^4 = 3 S_alpha G0^2 / (8 zeta k S_f)`, `k = (zeta + 1/(4 zeta))/2`),
-/// capped at 0.5 Hz, a factor 8 below the tremor band's 4 Hz high-pass corner. With `b` the
-/// part's in-run bias instability where its data sheet gives one (a bias tilts the reference
-/// by `b / G0`; turn-on bias is taken as calibrated): RMS `sqrt(sigma^2 + (b/G0)^2)`, max
-/// `4 sigma + b/G0`.
-/// Voluntary accelerations, which corrupt the reference in motion, are not in it.
-pub fn tilt_bound_placeholder(model: &InbandModel, part: &Part) -> TiltBound {
-    let zeta = std::f64::consts::FRAC_1_SQRT_2;
-    let k = 0.5 * (zeta + 0.25 / zeta);
-    let sf = model.white_density(model.specific_force_matrix());
-    let sa = model.white_density(model.angular_acceleration_matrix());
-    let (sf, sa) = (sf[0].max(sf[1]), sa[0].max(sa[1]));
-    let wc_opt = (3.0 * sa * G0 * G0 / (8.0 * zeta * k * sf)).powf(0.25);
-    let wc = wc_opt.min(2.0 * PI * 0.5);
-    let var = sf * k * wc / (G0 * G0) + sa / (8.0 * zeta * wc.powi(3));
-    let bias = part.bias_instability_ug.unwrap_or(0.0) * 1e-6;
-    let deg = 180.0 / PI;
-    TiltBound {
-        rms_deg: (var + bias * bias).sqrt() * deg,
-        max_deg: (4.0 * var.sqrt() + bias) * deg,
-        crossover_hz: wc / (2.0 * PI),
+/// The orientations of R-DRIFT-REST (verification/src/evaluate_drift.rs): (name, roll, pitch,
+/// yaw), rad.
+pub const TILT_ORIENTATIONS: [(&str, f64, f64, f64); 4] = [
+    ("Z_B up", 0.0, 0.0, 0.0),
+    ("Z_B horizontal", std::f64::consts::FRAC_PI_2, 0.0, 0.0),
+    ("Z_B at 45 deg", 0.0, std::f64::consts::FRAC_PI_4, 0.3),
+    ("Z_B down", PI, 0.0, 0.0),
+];
+
+/// The tilt runs of design number `index` ([`TiltSim`]); `duration_s` normally [`TILT_RUN_S`].
+pub fn tilt_runs(d: &Design, index: usize, duration_s: f64) -> TiltSim {
+    let per: Vec<(f64, f64)> = (0..TILT_ORIENTATIONS.len())
+        .into_par_iter()
+        .map(|o| {
+            let (_, r, p, y) = TILT_ORIENTATIONS[o];
+            let q = UnitQuaternion::from_euler_angles(r, p, y);
+            let state = BodyState::at_rest(q);
+            let cfg = tremor_imu::analysis::known_state(&d.config(), &state);
+            let t = cfg.sample_period_s;
+            let f = specific_forces(&cfg.geometry, &state);
+            let seed = SEED_DESIGN_TILT + ((index as u64) << 4) + o as u64;
+            let mut arr = AccelerometerArray::new(d.point().accel_params(), t, seed).expect("a valid part");
+            let mut est = AllAccelerometerEstimator::new(cfg).expect("a valid design");
+            let up = q.inverse_transform_vector(&nalgebra::Vector3::z());
+            let (n, settle) = ((duration_s / t).round() as usize, (TILT_SETTLE_S / t).round() as usize);
+            let (mut max, mut sq) = (0.0f64, 0.0);
+            for k in 0..n {
+                let e = est.step(&arr.sample(&f));
+                if k >= settle {
+                    let a = e
+                        .attitude_wb
+                        .inverse_transform_vector(&nalgebra::Vector3::z())
+                        .angle(&up)
+                        .to_degrees();
+                    // NaN propagates into the max (f64::max would drop it).
+                    max = if a.is_nan() || a > max { a } else { max };
+                    sq += a * a;
+                }
+            }
+            (max, (sq / (n - settle) as f64).sqrt())
+        })
+        .collect();
+    let worst = |f: fn(&(f64, f64)) -> f64| {
+        per.iter()
+            .map(f)
+            .fold(0.0, |a: f64, b| if b.is_nan() || b > a { b } else { a })
+    };
+    TiltSim {
+        max_deg: worst(|p| p.0),
+        rms_deg: worst(|p| p.1),
+        per_orientation_deg: per,
     }
 }
 
@@ -301,17 +353,19 @@ fn evaluate(
             .iter()
             .position(|p| p.id == part.id)
             .expect("a catalogue part")],
-        tilt: TiltBound {
-            rms_deg: 0.0,
-            max_deg: 0.0,
-            crossover_hz: 0.0,
-        },
+        tilt: DesignPoint {
+            part,
+            sample_rate_hz: rate,
+            geometry,
+        }
+        .tilt_bound(),
+        tilt_sim: None,
         monte_carlo: None,
+        monte_carlo_paper_estimator: None,
     };
     let model = InbandModel::new(&d.config(), [variance; 6]).expect("a valid design");
     d.band_rms_8_12_m = model.band_rms_m(&tables.ints_8_12);
     d.band_rms_6_16_m = model.band_rms_m(&tables.ints_6_16);
-    d.tilt = tilt_bound_placeholder(&model, part);
     d
 }
 
@@ -477,20 +531,21 @@ pub fn pareto(designs: &[Design]) -> Vec<usize> {
     front
 }
 
-/// Monte Carlo figures of one design: 8-12 Hz RMS per world axis over independent runs.
+/// Monte Carlo figures of one design: 8-12 Hz RMS per axis over independent runs.
 #[derive(Clone, Debug, PartialEq)]
 pub struct McResult {
     pub runs: usize,
     pub duration_s: f64,
     pub discard_s: f64,
-    /// sqrt of the mean band power, m.
+    /// sqrt of the mean band power of the world-frame tremor output, m.
     pub rms_8_12_m: [f64; 3],
     /// sqrt of the upper 95 % bound (t interval) of the mean band power, m.
     pub upper95_8_12_m: [f64; 3],
-    /// The same of the world-frame output of the paper estimator (its attitude drift mixes
-    /// the axes), m.
-    pub world_rms_8_12_m: [f64; 3],
-    pub world_upper95_8_12_m: [f64; 3],
+    /// The same of the output turned into the estimated instrument frame, `q_WB^-1 p` (for
+    /// the paper's open-loop estimator, whose attitude drift mixes the world axes, the per-axis
+    /// figure of the linearised model), m.
+    pub instrument_rms_8_12_m: [f64; 3],
+    pub instrument_upper95_8_12_m: [f64; 3],
 }
 
 /// Monte Carlo settings.
@@ -554,8 +609,14 @@ pub fn band_power(x: &[f64], t_s: f64, f1: f64, f2: f64) -> f64 {
 /// estimator: the 8-12 Hz band power per run and axis, of the world-frame tremor output
 /// (`[0]`) and of the same output turned into the estimated instrument frame, `q_WB^-1 p`
 /// (`[1]`).
-fn rest_runs(d: &Design, index: usize, first_run: usize, s: &McSettings) -> [[[f64; 3]; 2]; LANES] {
-    let cfg = d.config();
+fn rest_runs(
+    d: &Design,
+    cfg: &EstimatorConfig,
+    index: usize,
+    first_run: usize,
+    s: &McSettings,
+) -> [[[f64; 3]; 2]; LANES] {
+    let cfg = *cfg;
     let t = cfg.sample_period_s;
     let n = (s.duration_s / t).round() as usize;
     let discard = (s.discard_s / t).round() as usize;
@@ -600,32 +661,33 @@ fn rms_interval(powers: &[[f64; 3]]) -> ([f64; 3], [f64; 3]) {
     (rms, hi)
 }
 
-/// Monte Carlo of design number `index` through the as-built estimator (paper variant) and
-/// the sensor model of its part, at rest, Z_B up: `s.runs` runs (a multiple of four).
-///
-/// The design figures are those of the instrument frame: the paper's estimator drifts in
-/// attitude (issue 11), and turned back by its own attitude estimate its output is the
-/// in-band noise a drift-bounded estimator gives per axis (the linearised model's regime);
-/// the world-frame figures, where the drift mixes the axes, are kept beside them.
+/// Monte Carlo of design number `index` through the drift-bounded estimator (the product
+/// default, [`Design::config`]) and the sensor model of its part, at rest, Z_B up: `s.runs`
+/// runs (a multiple of four). The design figures are those of the world frame.
 pub fn monte_carlo(d: &Design, index: usize, s: &McSettings) -> McResult {
+    monte_carlo_with(d, &d.config(), index, s)
+}
+
+/// [`monte_carlo`] through the estimator `cfg` (the same seeds: common random numbers).
+pub fn monte_carlo_with(d: &Design, cfg: &EstimatorConfig, index: usize, s: &McSettings) -> McResult {
     assert!(
         s.runs.is_multiple_of(LANES) && s.runs >= 2 * LANES,
         "runs: a multiple of four, at least 8"
     );
     let powers: Vec<[[f64; 3]; 2]> = (0..s.runs / LANES)
         .into_par_iter()
-        .flat_map_iter(|g| rest_runs(d, index, g * LANES, s))
+        .flat_map_iter(|g| rest_runs(d, cfg, index, g * LANES, s))
         .collect();
     let (rms_w, hi_w) = rms_interval(&powers.iter().map(|p| p[0]).collect::<Vec<_>>());
-    let (rms, hi) = rms_interval(&powers.iter().map(|p| p[1]).collect::<Vec<_>>());
+    let (rms_b, hi_b) = rms_interval(&powers.iter().map(|p| p[1]).collect::<Vec<_>>());
     McResult {
         runs: s.runs,
         duration_s: s.duration_s,
         discard_s: s.discard_s,
-        rms_8_12_m: rms,
-        upper95_8_12_m: hi,
-        world_rms_8_12_m: rms_w,
-        world_upper95_8_12_m: hi_w,
+        rms_8_12_m: rms_w,
+        upper95_8_12_m: hi_w,
+        instrument_rms_8_12_m: rms_b,
+        instrument_upper95_8_12_m: hi_b,
     }
 }
 
@@ -635,6 +697,9 @@ pub fn monte_carlo(d: &Design, index: usize, s: &McSettings) -> McResult {
 pub fn fmu_start_values(d: &Design) -> serde_json::Map<String, Value> {
     let mut m = serde_json::Map::new();
     m.insert("sample_period".into(), json!(1.0 / d.sample_rate_hz));
+    // The drift-bounded estimator (the FMU's default, named so that a changed default cannot
+    // change the runs).
+    m.insert("estimator.variant".into(), json!(3));
     for (i, p) in d.geometry.positions().iter().enumerate() {
         for (a, v) in ["x", "y", "z"].iter().zip(p.iter()) {
             m.insert(format!("geometry.p{}.{a}", i + 1), json!(v));
@@ -658,6 +723,19 @@ fn xyz_um(v: [f64; 3]) -> Value {
     json!({"x": v[0] * 1e6, "y": v[1] * 1e6, "z": v[2] * 1e6})
 }
 
+fn mc_json(mc: &McResult, estimator: &str) -> Value {
+    json!({
+        "estimator": estimator,
+        "runs": mc.runs,
+        "duration_s": mc.duration_s,
+        "discard_s": mc.discard_s,
+        "world_frame": xyz_um(mc.rms_8_12_m),
+        "world_frame_upper95": xyz_um(mc.upper95_8_12_m),
+        "instrument_frame": xyz_um(mc.instrument_rms_8_12_m),
+        "instrument_frame_upper95": xyz_um(mc.instrument_upper95_8_12_m),
+    })
+}
+
 /// The JSON of one design (issue 14's schema, plus descriptive fields).
 pub fn design_json(d: &Design) -> Value {
     let m = d.meets();
@@ -679,24 +757,27 @@ pub fn design_json(d: &Design) -> Value {
             "analytic": xyz_um(d.band_rms_8_12_m),
             "monte_carlo": d.monte_carlo.as_ref().map(|mc| xyz_um(mc.rms_8_12_m)),
             "monte_carlo_upper95": d.monte_carlo.as_ref().map(|mc| xyz_um(mc.upper95_8_12_m)),
-            "monte_carlo_frame": "instrument frame of the paper estimator's attitude estimate (McSettings, monte_carlo)",
-            "monte_carlo_world_frame": d.monte_carlo.as_ref().map(|mc| xyz_um(mc.world_rms_8_12_m)),
-            "monte_carlo_world_frame_upper95": d.monte_carlo.as_ref().map(|mc| xyz_um(mc.world_upper95_8_12_m)),
-            "monte_carlo_runs": d.monte_carlo.as_ref().map(|mc| json!({"runs": mc.runs, "duration_s": mc.duration_s, "discard_s": mc.discard_s})),
+            "monte_carlo_frame": "world frame of the drift-bounded estimator (EstimatorConfig::drift_bounded_default on the design; McSettings, monte_carlo)",
+            "monte_carlo_runs": d.monte_carlo.as_ref().map(|mc| mc_json(mc, "drift-bounded (product default)")),
+            "monte_carlo_paper_estimator": d.monte_carlo_paper_estimator.as_ref().map(|mc| mc_json(mc, "paper (eqs. 2-16 as printed, open loop); its attitude drift mixes the world axes, the instrument frame is the per-axis figure")),
             "analytic_6_16_hz": xyz_um(d.band_rms_6_16_m),
         },
         "bandwidth_hz": d.bandwidth_hz,
         "fmu_start_values": fmu_start_values(d),
-        "tilt_bound_deg": {
-            "rms": d.tilt.rms_deg,
-            "max": d.tilt.max_deg,
-            "crossover_hz": d.tilt.crossover_hz,
-            "source": "analytic placeholder (design::tilt_bound_placeholder); the drift-bounded estimator of issue 11 was not merged",
+        "tilt_deg": {
+            "analytic_rms": d.tilt.rms_deg,
+            "analytic_max": d.tilt.max_deg,
+            "loop_hz": d.tilt.loop_hz,
+            "analytic_source": "linear model of the drift-bounded loop (tremor_imu::drift::tilt_variance_at_rest via tremor_imu::design::DesignPoint::tilt_bound): RMS of the worst orientation with gravity along a body axis; max = the level exceeded with probability <= 5 % in a 60 s run after 10 s (Rayleigh union bound)",
+            "simulated_max": d.tilt_sim.as_ref().map(|t| t.max_deg),
+            "simulated_rms": d.tilt_sim.as_ref().map(|t| t.rms_deg),
+            "simulated_per_orientation": d.tilt_sim.as_ref().map(|t| TILT_ORIENTATIONS.iter().zip(&t.per_orientation_deg).map(|(o, (mx, rms))| json!({"orientation": o.0, "max": mx, "rms": rms})).collect::<Vec<_>>()),
+            "simulated_source": format!("drift-bounded estimator at rest, one {TILT_RUN_S} s run per orientation from the true state, tilt from {TILT_SETTLE_S} s (design::tilt_runs)"),
         },
         "meets": {
             "R-RES-E2E": m.resolution,
             "R-BW": m.bandwidth,
-            "R-DRIFT-REST (tilt, placeholder)": m.tilt,
+            "R-DRIFT-REST": m.tilt,
             "range >= 2 g": m.range,
             "all": m.all(),
         },
@@ -715,20 +796,60 @@ pub struct Study {
     pub mc_seconds: f64,
 }
 
-/// Sweep, Pareto set, Monte Carlo of the Pareto set and of the paper's design, recommendation.
+/// Monte Carlo candidates: the Pareto designs whose analytic figures meet every requirement,
+/// cheapest, thinnest, shortest first; up to `max_mc` of them.
+pub fn candidates(designs: &[Design], front: &[usize], max_mc: usize) -> Vec<usize> {
+    let mut c: Vec<usize> = front.iter().copied().filter(|&i| designs[i].meets().all()).collect();
+    c.sort_by(|&a, &b| {
+        let k = |d: &Design| (d.cost_rank(), d.handle_diameter_m, d.handle_length_m, d.worst_8_12_m());
+        k(&designs[a]).partial_cmp(&k(&designs[b])).expect("finite")
+    });
+    c.truncate(max_mc);
+    c
+}
+
+/// Whether design `d` is inside the envelope of a recommendation.
+fn in_envelope(d: &Design, c: &Constraints) -> bool {
+    d.handle_diameter_m <= c.max_recommended_diameter_m + 1e-12
+        && d.handle_length_m <= c.max_recommended_length_m + 1e-12
+}
+
+/// Ordering key of a recommendation: the cheapest, then the thinnest, then the one with the
+/// most margin (lowest worst-axis upper 95 % bound).
+fn recommendation_key(d: &Design) -> (u32, f64, f64) {
+    (d.cost_rank(), d.handle_diameter_m, d.worst_upper95_m())
+}
+
+/// The recommended design among the confirmed `candidates`: within the envelope and meeting
+/// everything on the Monte Carlo and the tilt runs, the least [`recommendation_key`].
+pub fn recommend(designs: &[Design], candidates: &[usize], c: &Constraints) -> Option<usize> {
+    candidates
+        .iter()
+        .copied()
+        .filter(|&i| designs[i].monte_carlo.is_some() && designs[i].tilt_sim.is_some())
+        .filter(|&i| designs[i].meets().all() && in_envelope(&designs[i], c))
+        .min_by(|&a, &b| {
+            recommendation_key(&designs[a])
+                .partial_cmp(&recommendation_key(&designs[b]))
+                .expect("finite")
+        })
+}
+
+/// Monte Carlo and tilt runs of design number `index` (in place).
+fn confirm(d: &mut Design, index: usize, mc: &McSettings) {
+    d.monte_carlo = Some(monte_carlo(d, index, mc));
+    d.tilt_sim = Some(tilt_runs(d, index, TILT_RUN_S));
+}
+
+/// Sweep, Pareto set, Monte Carlo and tilt runs of the candidates and of the paper's design,
+/// recommendation, and the paper estimator's Monte Carlo of the paper's and the recommended
+/// design.
 pub fn study(c: &Constraints, mc: &McSettings, max_mc: usize) -> Study {
     let t0 = Instant::now();
     let mut designs = sweep(c);
     let sweep_seconds = t0.elapsed().as_secs_f64();
     let front = pareto(&designs);
-    // Monte Carlo candidates: the Pareto designs whose analytic figures meet every
-    // requirement, cheapest, thinnest, shortest first; up to `max_mc` of them.
-    let mut candidates: Vec<usize> = front.iter().copied().filter(|&i| designs[i].meets().all()).collect();
-    candidates.sort_by(|&a, &b| {
-        let k = |d: &Design| (d.cost_rank(), d.handle_diameter_m, d.handle_length_m, d.worst_8_12_m());
-        k(&designs[a]).partial_cmp(&k(&designs[b])).expect("finite")
-    });
-    candidates.truncate(max_mc);
+    let candidates = candidates(&designs, &front, max_mc);
     let t1 = Instant::now();
     let mut paper = paper_design();
     // The paper's design gets twice the runs: it is the reference of every comparison.
@@ -737,26 +858,23 @@ pub fn study(c: &Constraints, mc: &McSettings, max_mc: usize) -> Study {
         ..*mc
     };
     paper.monte_carlo = Some(monte_carlo(&paper, PAPER_INDEX, &paper_mc));
+    paper.monte_carlo_paper_estimator = Some(monte_carlo_with(
+        &paper,
+        &paper.point().paper_estimator_config(),
+        PAPER_INDEX,
+        &paper_mc,
+    ));
+    paper.tilt_sim = Some(tilt_runs(&paper, PAPER_INDEX, TILT_RUN_S));
     for &i in &candidates {
-        designs[i].monte_carlo = Some(monte_carlo(&designs[i], i, mc));
+        confirm(&mut designs[i], i, mc);
+    }
+    let recommended = recommend(&designs, &candidates, c);
+    if let Some(i) = recommended {
+        let d = &designs[i];
+        let m = monte_carlo_with(d, &d.point().paper_estimator_config(), i, mc);
+        designs[i].monte_carlo_paper_estimator = Some(m);
     }
     let mc_seconds = t1.elapsed().as_secs_f64();
-    // Recommended: within the envelope and meeting everything on the Monte Carlo, the
-    // cheapest, then the thinnest, then the one with the most margin (lowest worst-axis upper
-    // 95 % bound).
-    let recommended = candidates
-        .iter()
-        .copied()
-        .filter(|&i| {
-            let d = &designs[i];
-            d.meets().all()
-                && d.handle_diameter_m <= c.max_recommended_diameter_m + 1e-12
-                && d.handle_length_m <= c.max_recommended_length_m + 1e-12
-        })
-        .min_by(|&a, &b| {
-            let k = |d: &Design| (d.cost_rank(), d.handle_diameter_m, d.worst_upper95_m());
-            k(&designs[a]).partial_cmp(&k(&designs[b])).expect("finite")
-        });
     Study {
         designs,
         paper,
@@ -766,6 +884,50 @@ pub fn study(c: &Constraints, mc: &McSettings, max_mc: usize) -> Study {
         sweep_seconds,
         mc_seconds,
     }
+}
+
+/// The recommendation of [`study`] with the fewest Monte Carlo runs: candidates are confirmed
+/// in order of (cost rank, handle diameter) groups, and the first group with a design that
+/// meets everything within the envelope holds the recommendation (no later candidate can
+/// have a smaller key; within the group the key's margin decides, as in [`recommend`]). Same
+/// seeds as [`study`], so the same figures.
+#[cfg_attr(not(test), allow(dead_code))]
+pub fn recommended_lazily(c: &Constraints, mc: &McSettings, max_mc: usize) -> Option<Design> {
+    let mut designs = sweep(c);
+    let front = pareto(&designs);
+    let cands = candidates(&designs, &front, max_mc);
+    let mut group: Vec<usize> = Vec::new();
+    let mut k = 0;
+    while k < cands.len() {
+        let key = |i: usize| (designs[i].cost_rank(), designs[i].handle_diameter_m);
+        let g0 = key(cands[k]);
+        group.clear();
+        while k < cands.len() && key(cands[k]) == g0 {
+            group.push(cands[k]);
+            k += 1;
+        }
+        // Only designs inside the envelope can be recommended: confirm just those.
+        group.retain(|&i| in_envelope(&designs[i], c));
+        for &i in &group {
+            confirm(&mut designs[i], i, mc);
+        }
+        if let Some(i) = recommend(&designs, &group, c) {
+            return Some(designs.swap_remove(i));
+        }
+    }
+    None
+}
+
+/// The checked-in recommended design (`verification/recommended_design.json`).
+pub fn recommended_file() -> Result<DesignSpec> {
+    let path = root().join(RECOMMENDED_FILE);
+    let text = std::fs::read_to_string(&path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+    serde_json::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))
+}
+
+/// The design's spec, as the checked-in file holds it.
+pub fn spec(d: &Design) -> DesignSpec {
+    DesignSpec::of(&d.id, &d.point())
 }
 
 /// The JSON document.
@@ -778,14 +940,17 @@ pub fn study_json(s: &Study) -> Value {
             "tilt_rms_deg": TILT_RMS_DEG,
         },
         "noise_rule": "per-sample variance N^2 B with B = sample rate (the paper's 3850 mm^2/s^4 = (200 ug)^2 x 1 kHz); tremor_imu::sensor::catalogue",
-        "estimator": "as-built paper variant (eqs. 3-4) at rest; linearised model tremor_imu::inband (holds for a drift-bounded estimator); Monte Carlo of short runs, see McSettings",
+        "estimator": "drift-bounded, the product default (EstimatorConfig::drift_bounded_default with the design's sample period, geometry and fusion variances; tremor_imu::design::DesignPoint::estimator_config) at rest; linearised model tremor_imu::inband; Monte Carlo of short runs, see McSettings; the paper's open-loop estimator on the same runs for the paper's and the recommended design (band_rms_um.monte_carlo_paper_estimator)",
         "sweep": {"designs": s.designs.len(), "seconds": s.sweep_seconds, "pareto": s.pareto.len(), "monte_carlo_seconds": s.mc_seconds},
         "paper": design_json(&s.paper),
         "recommended": s.recommended.map(|i| s.designs[i].id.clone()),
+        "recommended_file": RECOMMENDED_FILE,
         "pareto": s.pareto.iter().map(|&i| s.designs[i].id.clone()).collect::<Vec<_>>(),
         "monte_carlo_confirmed": s.candidates.iter().map(|&i| s.designs[i].id.clone()).collect::<Vec<_>>(),
-        // The Monte Carlo-confirmed designs first, then the rest of the Pareto set.
-        "designs": s.candidates.iter().chain(s.pareto.iter().filter(|i| !s.candidates.contains(i))).map(|&i| design_json(&s.designs[i])).collect::<Vec<_>>(),
+        // The Monte Carlo-confirmed designs (every field of the schema), then the rest of the
+        // Pareto set (analytic figures only).
+        "designs": s.candidates.iter().map(|&i| design_json(&s.designs[i])).collect::<Vec<_>>(),
+        "pareto_analytic_only": s.pareto.iter().filter(|i| !s.candidates.contains(i)).map(|&i| design_json(&s.designs[i])).collect::<Vec<_>>(),
         "per_sensor": CATALOGUE.iter().filter(|p| in_sweep(p)).map(|p| {
             let mine: Vec<&Design> = s.designs.iter().filter(|d| d.part.id == p.id).collect();
             json!({
@@ -882,8 +1047,13 @@ fn svg_plot(s: &Study) -> String {
 fn row(d: &Design) -> String {
     let um = |v: [f64; 3]| format!("{:.2} / {:.2} / {:.2}", v[0] * 1e6, v[1] * 1e6, v[2] * 1e6);
     let mc = d.monte_carlo.as_ref();
+    let pe = d.monte_carlo_paper_estimator.as_ref();
+    let sim = d
+        .tilt_sim
+        .as_ref()
+        .map_or("-".into(), |t| format!("{:.3} / {:.3}", t.rms_deg, t.max_deg));
     format!(
-        "<tr><td>{}</td><td>{}</td><td>{}</td><td>{:.0}</td><td>{:.0} x {:.0}</td><td>{:.0}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{:.1}</td><td>{:.3} / {:.3}</td><td>{}</td></tr>",
+        "<tr><td>{}</td><td>{}</td><td>{}</td><td>{:.0}</td><td>{:.0} x {:.0}</td><td>{:.0}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{:.1}</td><td>{:.3} / {:.3}</td><td>{}</td><td>{}</td></tr>",
         d.id,
         d.part.name,
         d.part.noise_density_ug_per_rthz,
@@ -894,10 +1064,16 @@ fn row(d: &Design) -> String {
         um(d.band_rms_8_12_m),
         mc.map_or("-".into(), |m| um(m.rms_8_12_m)),
         mc.map_or("-".into(), |m| um(m.upper95_8_12_m)),
+        pe.map_or("-".into(), |m| format!(
+            "{} (world); {} (instrument frame)",
+            um(m.upper95_8_12_m),
+            um(m.instrument_upper95_8_12_m)
+        )),
         um(d.band_rms_6_16_m),
         d.bandwidth_hz,
         d.tilt.rms_deg,
         d.tilt.max_deg,
+        sim,
         if d.meets().all() { "yes" } else { "no" }
     )
 }
@@ -920,7 +1096,7 @@ pub fn study_html(s: &Study) -> String {
         }
     }
     let rec = s.recommended.map(|i| &s.designs[i]);
-    let head = "<tr><th>design</th><th>sensor</th><th>ug/rtHz</th><th>Hz</th><th>handle mm</th><th>l1 mm</th><th>analytic 8-12 Hz x/y/z um</th><th>MC</th><th>MC upper 95 %</th><th>analytic 6-16 Hz</th><th>BW Hz</th><th>tilt rms/max deg (placeholder)</th><th>meets</th></tr>";
+    let head = "<tr><th>design</th><th>sensor</th><th>ug/rtHz</th><th>Hz</th><th>handle mm</th><th>l1 mm</th><th>analytic 8-12 Hz x/y/z um</th><th>MC</th><th>MC upper 95 %</th><th>MC upper 95 %, paper estimator</th><th>analytic 6-16 Hz</th><th>BW Hz</th><th>tilt rms/max deg, analytic</th><th>tilt rms/max deg, simulated</th><th>meets</th></tr>";
     let mut rows = row(&s.paper);
     if let Some(r) = rec {
         rows += &row(r);
@@ -934,7 +1110,7 @@ pub fn study_html(s: &Study) -> String {
         "<!doctype html><html><head><meta charset='utf-8'><title>TremorIMU design study</title><style>body{{font-family:sans-serif}}td,th{{border:1px solid #ccc;padding:2px 5px;font-size:12px}}table{{border-collapse:collapse}}</style></head><body>\
          <h1>Design study: sensor, geometry and tip distance for &lt; 1 um in 8-12 Hz</h1>\
          <p>{} designs swept in {:.2} s; {} on the Pareto front (noise, handle diameter, handle length, cost); Monte Carlo of the confirmed ones in {:.1} s. Recommended: <b>{}</b>.</p>\
-         <p>Noise rule: per-sample variance N<sup>2</sup> B with B = sample rate, the paper's assumption (3850 mm<sup>2</sup>/s<sup>4</sup>). Tilt bound: analytic placeholder (drift-bounded estimator of issue 11 not merged). Monte Carlo: the as-built paper estimator, 16 runs of 20 s at rest, in the instrument frame of its own attitude estimate (its attitude drift mixes the world axes; world-frame figures in designs.json).</p>\
+         <p>Noise rule: per-sample variance N<sup>2</sup> B with B = sample rate, the paper's assumption (3850 mm<sup>2</sup>/s<sup>4</sup>). Estimator: the drift-bounded product default on each design. Tilt: analytic from the drift loop's linear model (worst orientation; max = 5 % exceedance level of a 60 s run), simulated by one 60 s run at rest per orientation (four orientations, from 10 s). Monte Carlo: 16 runs of 20 s at rest (the paper's design 32), world frame; the paper's open-loop estimator on the same runs for the paper's and the recommended design.</p>\
          {}<h2>The paper's design, the recommended one and the thinnest confirmed design of each cost class</h2><table>{head}{rows}</table></body></html>",
         s.designs.len(),
         s.sweep_seconds,
@@ -945,7 +1121,8 @@ pub fn study_html(s: &Study) -> String {
     )
 }
 
-/// `cargo xtask design`.
+/// `cargo xtask design`: fails when the recommendation differs from the checked-in
+/// [`RECOMMENDED_FILE`] (after writing the files, so that the difference can be read).
 pub fn run() -> Result<()> {
     let s = study(&Constraints::default(), &McSettings::default(), 64);
     let dir = root().join("target").join("design");
@@ -968,7 +1145,49 @@ pub fn run() -> Result<()> {
         p.monte_carlo.as_ref().map(|m| m.rms_8_12_m.map(|x| x * 1e6)),
         p.monte_carlo.as_ref().map(|m| m.upper95_8_12_m.map(|x| x * 1e6))
     );
+    eprintln!(
+        "paper estimator on the same runs: paper design upper 95 % {:?} um (world), {:?} um (instrument frame)",
+        p.monte_carlo_paper_estimator
+            .as_ref()
+            .map(|m| m.upper95_8_12_m.map(|x| x * 1e6)),
+        p.monte_carlo_paper_estimator
+            .as_ref()
+            .map(|m| m.instrument_upper95_8_12_m.map(|x| x * 1e6))
+    );
+    eprintln!(
+        "tilt (analytic rms / max; simulated rms / max, deg): paper {:.3} / {:.3}; {:?}",
+        p.tilt.rms_deg,
+        p.tilt.max_deg,
+        p.tilt_sim.as_ref().map(|t| (t.rms_deg, t.max_deg))
+    );
+    if let Some(i) = s.recommended {
+        let d = &s.designs[i];
+        eprintln!(
+            "recommended: analytic {:?} um, MC {:?} um (upper 95 % {:?}); paper estimator upper 95 % {:?} um (world), {:?} um (instrument); bandwidth {:.1} Hz; tilt analytic {:.3} / {:.3}, simulated {:?} deg",
+            d.band_rms_8_12_m.map(|x| x * 1e6),
+            d.monte_carlo.as_ref().map(|m| m.rms_8_12_m.map(|x| x * 1e6)),
+            d.monte_carlo.as_ref().map(|m| m.upper95_8_12_m.map(|x| x * 1e6)),
+            d.monte_carlo_paper_estimator
+                .as_ref()
+                .map(|m| m.upper95_8_12_m.map(|x| x * 1e6)),
+            d.monte_carlo_paper_estimator
+                .as_ref()
+                .map(|m| m.instrument_upper95_8_12_m.map(|x| x * 1e6)),
+            d.bandwidth_hz,
+            d.tilt.rms_deg,
+            d.tilt.max_deg,
+            d.tilt_sim.as_ref().map(|t| (t.rms_deg, t.max_deg))
+        );
+    }
     eprintln!("wrote {}", dir.display());
+    let file = recommended_file()?;
+    let mine = s.recommended.map(|i| spec(&s.designs[i]));
+    if !mine.as_ref().is_some_and(|m| m.agrees(&file)) {
+        return Err(format!(
+            "the study recommends {:?}, {RECOMMENDED_FILE} holds {file:?}: update the file (and the verification snapshots) or find why they differ",
+            mine
+        ));
+    }
     Ok(())
 }
 
@@ -1044,30 +1263,7 @@ mod tests {
         assert_eq!(ja["designs"], jb["designs"]);
         assert_eq!(ja["paper"], jb["paper"]);
         assert!(!a.pareto.is_empty());
-        let with_mc =
-            std::iter::once(&ja["paper"]).chain(ja["designs"].as_array().unwrap().iter().take(a.candidates.len()));
-        for d in with_mc {
-            for k in [
-                "id",
-                "sensor",
-                "noise_density_ug_per_rthz",
-                "sample_rate_hz",
-                "positions_m",
-                "tip_m",
-                "band_rms_um",
-                "meets",
-            ] {
-                assert!(!d[k].is_null(), "missing {k}");
-            }
-            assert_eq!(d["positions_m"].as_array().unwrap().len(), 3);
-            assert_eq!(d["tip_m"].as_array().unwrap().len(), 3);
-            for k in ["analytic", "monte_carlo", "monte_carlo_upper95"] {
-                for a in ["x", "y", "z"] {
-                    assert!(d["band_rms_um"][k][a].is_f64(), "{k}.{a}");
-                }
-            }
-        }
-        assert!(ja.get("recommended").is_some());
+        check_schema(&ja, a.candidates.len());
         // Every Pareto design is undominated in the full set.
         for &i in &a.pareto {
             let di = &a.designs[i];
@@ -1076,6 +1272,65 @@ mod tests {
                 && o.handle_length_m <= di.handle_length_m
                 && o.cost_rank() <= di.cost_rank()));
         }
+    }
+
+    /// Every field of issue 14's schema, on the paper's design and every design of `designs`:
+    /// `id`, `sensor`, `noise_density_ug_per_rthz`, `sample_rate_hz`, `positions_m` (three
+    /// positions), `tip_m`, `band_rms_um` with `analytic`, `monte_carlo` and
+    /// `monte_carlo_upper95` (each x, y, z), `meets`; the top level names `recommended`, a
+    /// design of `designs` (or null when none qualifies).
+    fn check_schema(j: &Value, confirmed: usize) {
+        let designs = j["designs"].as_array().expect("designs is an array");
+        assert_eq!(designs.len(), confirmed);
+        for d in std::iter::once(&j["paper"]).chain(designs) {
+            assert!(d["id"].is_string() && d["sensor"].is_string(), "{}", d["id"]);
+            assert!(d["noise_density_ug_per_rthz"].as_f64().is_some_and(|x| x > 0.0));
+            assert!(d["sample_rate_hz"].as_f64().is_some_and(|x| x > 0.0));
+            let pos = d["positions_m"].as_array().expect("positions_m");
+            assert_eq!(pos.len(), 3);
+            for p in pos.iter().chain(std::iter::once(&d["tip_m"])) {
+                let p = p.as_array().expect("a position");
+                assert!(p.len() == 3 && p.iter().all(|x| x.is_f64()), "{p:?}");
+            }
+            for k in ["analytic", "monte_carlo", "monte_carlo_upper95"] {
+                for a in ["x", "y", "z"] {
+                    assert!(
+                        d["band_rms_um"][k][a].as_f64().is_some_and(|x| x > 0.0),
+                        "{}: {k}.{a}",
+                        d["id"]
+                    );
+                }
+            }
+            for k in ["R-RES-E2E", "R-BW", "R-DRIFT-REST", "all"] {
+                assert!(d["meets"][k].is_boolean(), "{}: meets.{k}", d["id"]);
+            }
+            assert!(d["tilt_deg"]["simulated_max"].is_f64() && d["tilt_deg"]["analytic_rms"].is_f64());
+        }
+        let rec = j.get("recommended").expect("top-level recommended");
+        if let Some(id) = rec.as_str() {
+            assert!(
+                designs.iter().any(|d| d["id"] == id),
+                "recommended {id} is not a design"
+            );
+        } else {
+            assert!(rec.is_null());
+        }
+    }
+
+    /// The checked-in recommended design is the study's: the full sweep, its Monte Carlo
+    /// candidates confirmed group by group until the recommendation is found (the same rule and
+    /// seeds as `cargo xtask design`, which checks the same against the file).
+    #[test]
+    fn the_checked_in_recommended_design_is_the_studys() {
+        let file = recommended_file().unwrap();
+        let d = recommended_lazily(&Constraints::default(), &McSettings::default(), 64).expect("a recommendation");
+        assert!(spec(&d).agrees(&file), "study {:?}, file {file:?}", spec(&d));
+        let m = d.meets();
+        assert!(m.all(), "{m:?}");
+        // The file's design, rebuilt by the core library, is the study's design point.
+        let p = file.point().unwrap();
+        assert_eq!((p.part.id, p.sample_rate_hz), (d.part.id, d.sample_rate_hz));
+        assert!((p.geometry.p_d_inv() - d.geometry.p_d_inv()).norm() < 1e-6 * d.geometry.p_d_inv().norm());
     }
 
     #[test]
