@@ -203,6 +203,55 @@ mod tests {
         assert!(bad.point().unwrap_err().contains("nope"));
     }
 
+    /// The linear model against a simulation (60 s at rest, tilt from 10 s) of the paper's
+    /// design with gravity along Z_B and along Y_B: the RMS within 15 % (the RMS of 50 s of a
+    /// process with a correlation time near 0.1 s scatters by about 4 %).
+    #[test]
+    fn tilt_variance_agrees_with_a_simulation() {
+        use crate::estimator::AllAccelerometerEstimator;
+        use crate::kinematics::{BodyState, specific_forces};
+        use crate::sensor::AccelerometerArray;
+        let d = DesignPoint {
+            part: &CATALOGUE[0],
+            sample_rate_hz: 1000.0,
+            geometry: Geometry::paper_default(),
+        };
+        let cfg0 = d.estimator_config();
+        let var = tilt_variance_at_rest(
+            &cfg0.drift.unwrap(),
+            &d.geometry,
+            &cfg0.channel_noise_variance_mps2_sq,
+            cfg0.sample_period_s,
+        );
+        for (axis, roll) in [(2usize, 0.0), (1, std::f64::consts::FRAC_PI_2)] {
+            let q = nalgebra::UnitQuaternion::from_euler_angles(roll, 0.0, 0.0);
+            let up = q.inverse_transform_vector(&nalgebra::Vector3::z());
+            assert!((up[axis].abs() - 1.0).abs() < 1e-12, "{up}");
+            let state = BodyState::at_rest(q);
+            let cfg = crate::analysis::known_state(&cfg0, &state);
+            let mut arr = AccelerometerArray::new(d.accel_params(), cfg.sample_period_s, 0x7117 + axis as u64).unwrap();
+            let mut est = AllAccelerometerEstimator::new(cfg).unwrap();
+            let f = specific_forces(&cfg.geometry, &state);
+            let (mut sq, mut n) = (0.0, 0.0);
+            for k in 0..60_000 {
+                let e = est.step(&arr.sample(&f));
+                if k >= 10_000 {
+                    sq += e
+                        .attitude_wb
+                        .inverse_transform_vector(&nalgebra::Vector3::z())
+                        .angle(&up)
+                        .powi(2);
+                    n += 1.0;
+                }
+            }
+            let ratio = (sq / n).sqrt() / var[axis].sqrt();
+            assert!(
+                (ratio - 1.0).abs() < 0.15,
+                "gravity along axis {axis}: simulated / analytic RMS {ratio}"
+            );
+        }
+    }
+
     #[test]
     fn tilt_bound_of_the_paper_design() {
         let d = DesignPoint {
