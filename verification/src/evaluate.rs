@@ -126,6 +126,7 @@ pub fn evaluate(
     tremor(&mut cx);
     drift::drift(&mut cx);
     cancellation::cancel(&mut cx);
+    design::design(&mut cx);
     fmu_checks(&mut cx);
     let (mut report, plots) = assemble(cx);
     let start = std::time::Instant::now();
@@ -141,6 +142,9 @@ mod drift;
 
 #[path = "evaluate_cancel.rs"]
 mod cancellation;
+
+#[path = "evaluate_design.rs"]
+mod design;
 
 fn configurations(cx: &mut Ctx) {
     let n = cx.cfg.mc_trials;
@@ -1743,6 +1747,7 @@ fn assemble(cx: Ctx) -> (Report, Plots) {
                 criteria: acceptance.map(|a| a.criteria).unwrap_or_default(),
                 missing,
                 findings: findings.unwrap_or_default(),
+                design_of: r.design_of.clone(),
             }
         })
         .collect();

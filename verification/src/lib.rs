@@ -17,6 +17,7 @@ pub mod fmu;
 pub mod fmu_cancel;
 pub mod fmu_jobs;
 pub mod identification;
+pub mod recommended;
 pub mod reference;
 pub mod register;
 pub mod render;
