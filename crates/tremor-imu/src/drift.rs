@@ -295,8 +295,9 @@ impl CorrectionFilter {
     /// One sample of one axis.
     #[inline(always)]
     pub(crate) fn run<T: Lane>(&self, s: &mut CorrectionState<T>, x: T) -> T {
-        let mut y = T::splat(0.0);
-        for (sec, st) in self.sections.iter().zip(s.iter_mut()) {
+        // Section 0 is the first-order one (b2 = a2 = 0).
+        let mut y = T::splat(0.0) + self.sections[0].run_first_order(&mut s[0], x);
+        for (sec, st) in self.sections[1..].iter().zip(s[1..].iter_mut()) {
             y += sec.run(st, x);
         }
         y

@@ -250,6 +250,8 @@ pub struct Navigator<T: Lane = f64> {
     /// Tip lever in {W} at t = 0.
     lever0_w: Vector3<T>,
     band: BandPass,
+    /// [`BandPass::double_integral_gains`] at `t_s`.
+    double_integral: [f64; 2],
     state: NavigatorState<T>,
 }
 
@@ -281,6 +283,7 @@ impl<T: Lane> Navigator<T> {
             tip_b: splat3(&tip_b),
             lever0_w: splat3(&(init.attitude_wb * tip_b)),
             band: BandPass::new(band, t_s),
+            double_integral: BandPass::new(band, t_s).double_integral_gains(t_s),
             state: NavigatorState::initial(init),
         }
     }
@@ -391,7 +394,7 @@ impl<T: Lane> Navigator<T> {
         for k in 0..3 {
             e.tremor_tip_displacement_w_m[k] =
                 self.band
-                    .run_double_integral(&mut self.state.band[k], a_tip_w[k], self.t_s);
+                    .run_double_integral_with(&mut self.state.band[k], a_tip_w[k], self.double_integral);
         }
         e.tremor_tip_displacement_b_m = r.tr_mul(&e.tremor_tip_displacement_w_m);
         self.state.samples += 1;
@@ -519,9 +522,12 @@ pub struct AllAccelerometerEstimator<T: Lane = f64> {
 /// The drift bounding of a running estimator: gains from the configuration and the state.
 #[derive(Clone, Copy, Debug)]
 struct DriftRun<T: Lane> {
-    /// Loop gains per body axis.
+    /// Loop gains per body axis: `Kp` and `Ki T` (the integral gain per sample).
     kp: Vector3<f64>,
-    ki: Vector3<f64>,
+    ki_t: Vector3<f64>,
+    /// `T / 2` and `T^2 / 12` of the attitude step.
+    half_t: f64,
+    t2_12: f64,
     /// `T / tau_yaw`.
     yaw_leak: f64,
     /// `exp(-T / tau_out)`.
@@ -537,7 +543,9 @@ impl<T: Lane> DriftRun<T> {
         let gains: [(f64, f64); 3] = std::array::from_fn(|k| c.gains(DriftCorrection::axis_scales(&q)[k]));
         DriftRun {
             kp: Vector3::from_fn(|k, _| gains[k].0),
-            ki: Vector3::from_fn(|k, _| gains[k].1),
+            ki_t: Vector3::from_fn(|k, _| gains[k].1) * t,
+            half_t: 0.5 * t,
+            t2_12: t * t / 12.0,
             yaw_leak: t / c.yaw_rate_time_constant_s,
             lambda: (-t / c.output_leak_time_constant_s).exp(),
             filter: std::array::from_fn(|k| CorrectionFilter::new(c, gains[k].0, gains[k].1, t)),
@@ -784,14 +792,14 @@ impl<T: Lane> AllAccelerometerEstimator<T> {
         let inv = (c(1.0) / f2.simd_sqrt()).select(usable, c(0.0));
         let e = (f_o * inv).cross(&up);
         // Integral correction and yaw-rate leak on the rate state U_D = P_D Omega_c.
-        let ki_t: Vector3<T> = splat3(&(d.ki * t_s));
+        let ki_t: Vector3<T> = splat3(&d.ki_t);
         let delta = e.component_mul(&ki_t) - up * (omega.dot(&up) * c(d.yaw_leak));
         *u_d += geo.p_d * delta;
         let omega_c = omega + delta;
         let rate = omega_c + e.component_mul(&splat3(&d.kp));
         let prev = st.previous_loop_rate_b_radps;
         let t = c(t_s);
-        let phi = (prev + rate) * (c(0.5) * t) + prev.cross(&rate) * (t * t / c(12.0));
+        let phi = (prev + rate) * c(d.half_t) + prev.cross(&rate) * c(d.t2_12);
         let q = (st.loop_attitude_wb * rotation_quaternion(&phi)).into_inner();
         // One Newton step back to unit norm (the drift per sample is a few ulps).
         let q = q * (c(1.5) - c(0.5) * q.norm_squared());

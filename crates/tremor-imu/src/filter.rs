@@ -55,6 +55,17 @@ impl Biquad {
         y
     }
 
+    /// [`Self::run`] for a first-order section (`b2 = a2 = 0`): the second register stays as
+    /// it is (zero), and the two products with the zero coefficients are skipped. The same
+    /// values as `run` (up to the sign of a zero).
+    #[inline]
+    pub(crate) fn run_first_order<T: Lane>(&self, s: &mut BiquadState<T>, x: T) -> T {
+        let c = |v: f64| T::splat(v);
+        let y = c(self.b[0]) * x + s[0];
+        s[0] = c(self.b[1]) * x - c(self.a[0]) * y + s[1];
+        y
+    }
+
     pub(crate) fn response(&self, z_inv: Complex<f64>) -> Complex<f64> {
         let num = self.b[0] + z_inv * (self.b[1] + z_inv * self.b[2]);
         let den = 1.0 + z_inv * (self.a[0] + z_inv * self.a[1]);
@@ -151,12 +162,25 @@ impl BandPass {
     /// holds an integral, so nothing grows when the input has a bias or a random walk.
     #[inline]
     pub fn run_double_integral<T: Lane>(&self, s: &mut BandPassState<T>, accel: T, t_s: f64) -> T {
+        self.run_double_integral_with(s, accel, self.double_integral_gains(t_s))
+    }
+
+    /// The numerator gains `[k, 2 k]`, `k = b0 (T/2)^2`, of the first section of
+    /// [`Self::run_double_integral`] at `t_s`: computed once by a caller that runs every sample.
+    pub fn double_integral_gains(&self, t_s: f64) -> [f64; 2] {
+        let k = self.sections[0].b[0] * 0.25 * t_s * t_s;
+        [k, 2.0 * k]
+    }
+
+    /// [`Self::run_double_integral`] with the gains of [`Self::double_integral_gains`].
+    #[inline]
+    pub fn run_double_integral_with<T: Lane>(&self, s: &mut BandPassState<T>, accel: T, gains: [f64; 2]) -> T {
         let c = |v: f64| T::splat(v);
         let first = &self.sections[0];
-        let k = first.b[0] * 0.25 * t_s * t_s;
+        let [k, k2] = gains;
         let st = &mut s[0];
         let y = c(k) * accel + st[0];
-        st[0] = c(2.0 * k) * accel - c(first.a[0]) * y + st[1];
+        st[0] = c(k2) * accel - c(first.a[0]) * y + st[1];
         st[1] = c(k) * accel - c(first.a[1]) * y;
         let mut out = y;
         for (sec, st) in self.sections[1..].iter().zip(s[1..].iter_mut()) {
