@@ -76,6 +76,9 @@ struct Ctx<'a> {
     /// Why the FMU part is missing (None: it ran).
     fmu_missing: Option<&'a str>,
     progress: &'a Progress,
+    /// Other estimator variants evaluated on a requirement's acceptance criterion (reported
+    /// beside the requirement's verdict, not decided on): (requirement, variant, criteria).
+    variants: Vec<(String, String, Acceptance)>,
 }
 
 impl<'a> Ctx<'a> {
@@ -94,6 +97,7 @@ impl<'a> Ctx<'a> {
             fmu: fmu.ok(),
             fmu_missing: fmu.err(),
             progress,
+            variants: Vec::new(),
         }
     }
 
@@ -130,7 +134,7 @@ pub fn evaluate(
 }
 
 #[path = "evaluate_drift.rs"]
-mod drift;
+pub(crate) mod drift;
 
 fn configurations(cx: &mut Ctx) {
     let n = cx.cfg.mc_trials;
@@ -1708,6 +1712,7 @@ fn assemble(cx: Ctx) -> (Report, Plots) {
         plots,
         mut results,
         fmu_missing,
+        variants,
         ..
     } = cx;
     let evidence = Evidence {
@@ -1736,6 +1741,7 @@ fn assemble(cx: Ctx) -> (Report, Plots) {
             }
         })
         .collect();
+    let variants = crate::report::variant_rows(&requirements, variants);
     let count = |v: Verdict| requirements.iter().filter(|r| r.verdict == v).count();
     let summary = Summary {
         met: count(Verdict::Met),
@@ -1766,6 +1772,7 @@ fn assemble(cx: Ctx) -> (Report, Plots) {
         checks: b.checks,
         configurations: b.configurations,
         host,
+        variants,
     };
     (report, plots)
 }

@@ -8,15 +8,15 @@ use tremor_imu::kinematics::{Trajectory, specific_forces};
 use tremor_imu::sensor::AccelerometerArray;
 
 /// The four orientations at rest: (name, roll, pitch, yaw), rad.
-const ORIENTATIONS: [(&str, f64, f64, f64); 4] = [
+pub(crate) const ORIENTATIONS: [(&str, f64, f64, f64); 4] = [
     ("Z_B up", 0.0, 0.0, 0.0),
     ("Z_B horizontal", std::f64::consts::FRAC_PI_2, 0.0, 0.0),
     ("Z_B at 45 deg", 0.0, std::f64::consts::FRAC_PI_4, 0.3),
     ("Z_B down", std::f64::consts::PI, 0.0, 0.0),
 ];
 
-const SEED_DRIFT: u64 = 0x0D41_F7A0;
-const SETTLE_S: f64 = 10.0;
+pub(crate) const SEED_DRIFT: u64 = 0x0D41_F7A0;
+pub(crate) const SETTLE_S: f64 = 10.0;
 /// Samples between the points of the tilt plot.
 const PLOT_EVERY: usize = 500;
 
@@ -143,6 +143,7 @@ fn drift_rest(cx: &mut Ctx) {
         format!("max {noise_free:.2e} deg"),
     );
     let mut acc = Acceptance::new();
+    let mut acc_paper = Acceptance::new();
     let mut findings = Vec::new();
     for (j, &(o, v)) in jobs.iter().enumerate() {
         let r = &runs[j];
@@ -180,6 +181,9 @@ fn drift_rest(cx: &mut Ctx) {
                 r.rms_deg,
                 Bound::Below(0.25),
             );
+        } else {
+            acc_paper.native(format!("{oname}: max tilt error, deg"), r.max_deg, Bound::Below(1.0));
+            acc_paper.native(format!("{oname}: RMS tilt error, deg"), r.rms_deg, Bound::Below(0.25));
         }
         findings.push(format!(
             "{oname}, {label}: tilt max {} deg, RMS {} deg; angle between estimated and true Z_B in {{W}} (includes yaw when Z_B is not vertical) max {} deg",
@@ -192,6 +196,37 @@ fn drift_rest(cx: &mut Ctx) {
             cx.plots.tilt.push((lbl, r.t_s.clone(), r.tilt.clone()));
         }
     }
+    for f in cx.fmu.map(|f| f.drift.rest.as_slice()).unwrap_or_default() {
+        let (oname, okey) = (
+            ORIENTATIONS[f.orientation].0,
+            ["up", "horizontal", "45deg", "down"][f.orientation],
+        );
+        for (what, x, bound) in [("max", f.max_deg, 1.0), ("RMS", f.rms_deg, 0.25)] {
+            cx.b.fig(
+                &format!("drift.rest.db.{okey}.fmu.{}.tilt_{}", f.fmi, what.to_lowercase()),
+                id,
+                &format!("tilt error at rest, {what} {SETTLE_S}-{dur} s, {oname}, TremorImu {} FMU, default parameters (drift-bounded)", f.fmi),
+                Method::Fmu,
+                x,
+                "deg",
+                None,
+                "fmu",
+            );
+            acc.fmu(
+                format!("{oname}: {what} tilt error through the TremorImu {} FMU, deg", f.fmi),
+                x,
+                Bound::Below(bound),
+            );
+        }
+        findings.push(format!(
+            "through the TremorImu {} FMU (default parameters: drift-bounded; {} samples, the native run's seed): {oname} tilt max {} deg, RMS {} deg",
+            f.fmi,
+            f.samples,
+            fmt(f.max_deg),
+            fmt(f.rms_deg)
+        ));
+    }
+    cx.variants.push((id.into(), variants()[1].1.into(), acc_paper));
     cx.verdict(id, acc, findings);
 }
 
@@ -240,6 +275,11 @@ fn drift_motion(cx: &mut Ctx) {
                 r.rms_deg,
                 Bound::Below(0.25),
             );
+        } else {
+            let mut a = Acceptance::new();
+            a.native("max tilt error in motion, deg", r.max_deg, Bound::Below(1.0));
+            a.native("RMS tilt error in motion, deg", r.rms_deg, Bound::Below(0.25));
+            cx.variants.push((id.into(), label.into(), a));
         }
         findings.push(format!(
             "{label}: tilt max {} deg, RMS {} deg; Z_B angle in {{W}} max {} deg (yaw, unobservable, times the voluntary tilt)",
@@ -275,6 +315,9 @@ fn soak(cx: &mut Ctx) {
     let (mut first, mut last): ([[Vec<f64>; 3]; 2], [[Vec<f64>; 3]; 2]) = Default::default();
     let (mut finite, mut max, mut sq, mut cnt) = (true, f64::NEG_INFINITY, 0.0, 0.0);
     let mut bound = 0.0f64;
+    // Every consecutive window after the settling (for the scatter of a window's RMS).
+    let mut cur: [[Vec<f64>; 3]; 2] = Default::default();
+    let mut windows: Vec<[[f64; 3]; 2]> = Vec::new();
     for k in 0..n {
         let e = est.step(&sensors.sample(&f));
         let v = e.vectors();
@@ -301,7 +344,16 @@ fn soak(cx: &mut Ctx) {
                 if k >= n - nw {
                     last[f][d].push(tr[d]);
                 }
+                if k >= settle {
+                    cur[f][d].push(tr[d]);
+                }
             }
+        }
+        if cur[0][0].len() == nw {
+            windows.push(std::array::from_fn(|f| {
+                std::array::from_fn(|d| band_rms(&cur[f][d], seg))
+            }));
+            cur.iter_mut().flatten().for_each(Vec::clear);
         }
     }
     let rms = (sq / cnt).sqrt();
@@ -390,7 +442,84 @@ fn soak(cx: &mut Ctx) {
             ));
         }
     }
+    soak_scatter(cx, [&first, &last], &windows, win, seg, &mut findings);
     cx.verdict(id, acc, findings);
+}
+
+/// Degrees of freedom of a band-power estimate over `duration_s` of a Gaussian process with
+/// one-sided PSD `psd` (Welch bins): `nu = 2 T (int S df)^2 / int S^2 df` over 8-12 Hz (2 B T
+/// for white noise); the relative standard deviation of the window's RMS is then
+/// `sqrt(2 / nu) / 2`, and of the ratio of two independent windows' RMS `sqrt(2)` times that.
+/// The Welch estimate's own variance (Hann, 50 % overlap) is a few per cent larger.
+pub(crate) fn band_dof(psd: &[f64], segment: usize, duration_s: f64) -> f64 {
+    let w = Welch { segment, t_s: T_S };
+    let [lo, hi] = TREMOR_BAND_HZ;
+    let (s1, s2) = psd
+        .iter()
+        .enumerate()
+        .filter(|(k, _)| (lo..=hi).contains(&w.freq(*k)))
+        .fold((0.0, 0.0), |(a, b), (_, p)| (a + p, b + p * p));
+    2.0 * duration_s * s1 * s1 * w.freq(1) / s2
+}
+
+/// R-SOAK's scatter finding: the statistical scatter expected of the last/first ratio of two
+/// windows of `win` s, against the ratios measured.
+fn soak_scatter(
+    cx: &mut Ctx,
+    [first, last]: [&[[Vec<f64>; 3]; 2]; 2],
+    windows: &[[[f64; 3]; 2]],
+    win: f64,
+    seg: usize,
+    findings: &mut Vec<String>,
+) {
+    let id = "R-SOAK";
+    let w = Welch { segment: seg, t_s: T_S };
+    let mut cells = Vec::new();
+    for f in 0..2 {
+        for d in 0..3 {
+            let nu = band_dof(&w.psd(&first[f][d]), seg, win);
+            let sigma = std::f64::consts::SQRT_2 * (2.0 / nu).sqrt() / 2.0;
+            let name = format!("{}_{}", AXES[d], FRAMES[f]);
+            cx.b.fig(
+                &format!("soak.ratio_sigma_{}", name.to_lowercase()),
+                id,
+                &format!(
+                    "soak: expected standard deviation of the last/first 8-12 Hz RMS ratio of two independent {win} s windows, {name} (chi-square, nu = 2 T (int S)^2 / int S^2 from the first window's PSD)"
+                ),
+                Method::Covariance,
+                sigma,
+                "1",
+                None,
+                "drift.native",
+            );
+            // Measured scatter of the window RMS over every window of the soak.
+            let x: Vec<f64> = windows.iter().map(|v| v[f][d]).collect();
+            let m = x.iter().sum::<f64>() / x.len() as f64;
+            let cv = if x.len() > 1 {
+                (x.iter().map(|v| (v - m).powi(2)).sum::<f64>() / (x.len() - 1) as f64).sqrt() / m
+            } else {
+                f64::NAN
+            };
+            let ratio = band_rms(&last[f][d], seg) / band_rms(&first[f][d], seg);
+            cells.push(format!(
+                "{name}: nu = {}, sigma(ratio) = {} (a 10 % deviation is {} sigma; the measured ratio {} is {} sigma); window RMS over the {} windows: mean {} um, relative std {} (sigma(ratio) from it {})",
+                fmt(nu),
+                fmt(sigma),
+                fmt(0.1 / sigma),
+                fmt(ratio),
+                fmt((ratio - 1.0) / sigma),
+                x.len(),
+                fmt(m * 1e6),
+                fmt(cv),
+                fmt(std::f64::consts::SQRT_2 * cv)
+            ));
+        }
+    }
+    findings.push(format!(
+        "scatter of the ratio: the 8-12 Hz RMS of one {win} s window is a random variable with nu = 2 T (int S df)^2 / int S^2 df degrees of freedom (2 B T = {} for white noise; the tip noise falls across the band, BP / w^2), so the last/first ratio of two independent windows scatters by sigma = sqrt(2) sqrt(2 / nu) / 2 (the Welch estimate's own variance is a few per cent larger): {}",
+        fmt(2.0 * (TREMOR_BAND_HZ[1] - TREMOR_BAND_HZ[0]) * win),
+        cells.join("; ")
+    ));
 }
 
 /// Tremor outputs ({W}, {B}) and the band-passed truth of one run of the tremor scenario (or
@@ -398,6 +527,8 @@ fn soak(cx: &mut Ctx) {
 struct TremorRun {
     est: [Vec<Vector3<f64>>; 2],
     truth: [Vec<Vector3<f64>>; 2],
+    /// Published (loop) attitude and the true one, per sample.
+    att: Vec<(UnitQuaternion<f64>, UnitQuaternion<f64>)>,
 }
 
 fn tremor_run(
@@ -419,6 +550,7 @@ fn tremor_run(
     let mut out = TremorRun {
         est: [Vec::new(), Vec::new()],
         truth: [Vec::new(), Vec::new()],
+        att: Vec::new(),
     };
     for k in 0..n {
         let st = traj.state(k as f64 * T_S);
@@ -430,12 +562,13 @@ fn tremor_run(
             out.est[1].push(e.tremor_tip_displacement_b_m);
             out.truth[0].push(tw);
             out.truth[1].push(st.attitude_wb.inverse_transform_vector(&tw));
+            out.att.push((e.attitude_wb, st.attitude_wb));
         }
     }
     out
 }
 
-fn rms_axis(x: &[Vector3<f64>], y: Option<&[Vector3<f64>]>, d: usize) -> f64 {
+pub(crate) fn rms_axis(x: &[Vector3<f64>], y: Option<&[Vector3<f64>]>, d: usize) -> f64 {
     let ss: f64 = x
         .iter()
         .enumerate()
@@ -444,7 +577,7 @@ fn rms_axis(x: &[Vector3<f64>], y: Option<&[Vector3<f64>]>, d: usize) -> f64 {
     (ss / x.len() as f64).sqrt()
 }
 
-fn ptp(x: &[Vector3<f64>], d: usize) -> f64 {
+pub(crate) fn ptp(x: &[Vector3<f64>], d: usize) -> f64 {
     nan_max(x.iter().map(|v| v[d])) - nan_min(x.iter().map(|v| v[d]))
 }
 
@@ -567,7 +700,183 @@ fn tremor_db(cx: &mut Ctx) {
             fmt(pt)
         ));
     }
+    let t0 = cx.cfg.e2e_discard_s;
+    let (yaw_findings, _) = yaw_rotation(cx, noisy, at_rest, t0);
+    findings.extend(yaw_findings);
+    for m in cx.fmu.map(|f| f.drift.tremor.as_slice()).unwrap_or_default() {
+        let mut cells = Vec::new();
+        for (f, frame) in FRAMES.iter().enumerate() {
+            for d in 0..3 {
+                let a = AXES[d];
+                let key = format!("tremor_db.fmu.{}.{}.{a}", m.fmi, frame.to_lowercase());
+                let ratio = m.err_um[f][d] / m.rest_um[f][d];
+                for (what, x, q) in [
+                    (
+                        "noise_free_err_rms",
+                        m.noise_free_err_um[f][d],
+                        "noise-free RMS error against the band-passed truth",
+                    ),
+                    (
+                        "err_rms",
+                        m.err_um[f][d],
+                        "RMS error against the band-passed truth with noise",
+                    ),
+                    ("rest_rms", m.rest_um[f][d], "RMS of the output at rest with noise"),
+                ] {
+                    cx.b.fig(
+                        &format!("{key}.{what}"),
+                        id,
+                        &format!(
+                            "{q}, {a}_{frame}, TremorImu {} FMU (output k against the truth at (k - 1) T)",
+                            m.fmi
+                        ),
+                        Method::Fmu,
+                        x,
+                        "um",
+                        None,
+                        "fmu",
+                    );
+                }
+                acc.fmu(
+                    format!("noise-free RMS error {a}_{frame} through the {} FMU, um", m.fmi),
+                    m.noise_free_err_um[f][d],
+                    Bound::Below(0.1),
+                );
+                acc.fmu(
+                    format!(
+                        "noisy RMS error over the at-rest RMS, {a}_{frame}, through the {} FMU",
+                        m.fmi
+                    ),
+                    ratio,
+                    Bound::Below(1.2),
+                );
+                cells.push(format!(
+                    "{a}_{frame} {} / {} / {} um ({})",
+                    fmt(m.noise_free_err_um[f][d]),
+                    fmt(m.err_um[f][d]),
+                    fmt(m.rest_um[f][d]),
+                    fmt(ratio)
+                ));
+            }
+            acc.fmu(
+                format!("peak-to-peak X_{frame} over the true, through the {} FMU", m.fmi),
+                m.ptp_ratio[f],
+                Bound::Within { target: 1.0, tol: 0.1 },
+            );
+        }
+        findings.push(format!(
+            "through the TremorImu {} FMU (default parameters: drift-bounded; {} samples; output k against the truth at (k - 1) T), noise-free error / error with noise / at-rest RMS (ratio): {}; peak-to-peak X over the true {} ({{W}}), {} ({{B}})",
+            m.fmi,
+            m.samples,
+            cells.join(", "),
+            fmt(m.ptp_ratio[0]),
+            fmt(m.ptp_ratio[1])
+        ));
+    }
     cx.verdict(id, acc, findings);
+}
+
+/// Why the {W} ratios of R-TREMOR-DB exceed those of {B}: the {W} output is the {B} one
+/// rotated by the estimated attitude, so its error against the truth is
+/// `q_c (b - b_true) + (R_err - I) truth_W` (`R_err = R_c R_true^-1`; the second term the true
+/// signal rotated by the attitude error). Tilt is bounded; the yaw error random-walks
+/// (nothing measures it) with intensity `q_z tau_yaw^2` ([`crate::drift`]), so `R_err` is
+/// mostly `R_z(psi)` and the 50 um peak-to-peak X_W tremor leaks into Y_W (and back into X_W
+/// as `1 - cos psi`). Returns the findings and the predicted {W} ratios
+/// `sqrt(rms(q_c (b - b_true))^2 + rms((R_z(psi) - I) truth_W)^2) / rest RMS`.
+fn yaw_rotation(cx: &mut Ctx, noisy: &TremorRun, at_rest: &TremorRun, t0_s: f64) -> (Vec<String>, [f64; 3]) {
+    let id = "R-TREMOR-DB";
+    let n = noisy.att.len();
+    let (mut noise, mut rot, mut yaw_part) = ([0.0; 3], [0.0; 3], [0.0; 3]);
+    let (mut psi_sq, mut psi_max) = (0.0, 0.0f64);
+    for k in 0..n {
+        let (qc, qt) = noisy.att[k];
+        let err = qc * qt.inverse();
+        let psi = 2.0 * err.quaternion().k.atan2(err.quaternion().w);
+        let psi = (psi + std::f64::consts::PI).rem_euclid(2.0 * std::f64::consts::PI) - std::f64::consts::PI;
+        psi_sq += psi * psi;
+        psi_max = psi_max.max(psi.abs());
+        let tw = noisy.truth[0][k];
+        let en = qc * (noisy.est[1][k] - noisy.truth[1][k]);
+        let er = err * tw - tw;
+        let ey = UnitQuaternion::from_axis_angle(&Vector3::z_axis(), psi) * tw - tw;
+        for d in 0..3 {
+            noise[d] += en[d] * en[d];
+            rot[d] += er[d] * er[d];
+            yaw_part[d] += ey[d] * ey[d];
+        }
+    }
+    let rms = |x: f64| (x / n as f64).sqrt() * 1e6;
+    let cfg = EstimatorConfig::drift_bounded_default();
+    let q = tremor_imu::drift::rate_random_walk_intensity(&cfg.geometry, &cfg.channel_noise_variance_mps2_sq, T_S);
+    let tau = cfg.drift.map_or(f64::NAN, |d| d.yaw_rate_time_constant_s);
+    let t_end = t0_s + n as f64 * T_S;
+    // Yaw angle random walk: variance q_z tau^2 t (Z_B vertical), RMS over [t0, t_end].
+    let psi_rms_model = (q.z * tau * tau * 0.5 * (t0_s + t_end)).sqrt();
+    let mut pred = [0.0; 3];
+    let mut cells = Vec::new();
+    for d in 0..3 {
+        let r0 = rms_axis(&at_rest.est[0], None, d) * 1e6;
+        let measured = rms_axis(&noisy.est[0], Some(&noisy.truth[0]), d) * 1e6 / r0;
+        pred[d] = (rms(noise[d]).powi(2) + rms(yaw_part[d]).powi(2)).sqrt() / r0;
+        let yaw_free = rms(noise[d]) / r0;
+        cx.b.fig(
+            &format!("tremor_db.w.{}.ratio_predicted_by_yaw", AXES[d]),
+            id,
+            &format!(
+                "{}_W: ratio predicted from the yaw error alone, sqrt(rms(q_c (b - b_true))^2 + rms((R_z(psi) - I) truth_W)^2) / at-rest RMS",
+                AXES[d]
+            ),
+            Method::Simulation,
+            pred[d],
+            "1",
+            None,
+            "drift.native",
+        );
+        cx.b.fig(
+            &format!("tremor_db.w.{}.ratio_yaw_removed", AXES[d]),
+            id,
+            &format!("{}_W: the ratio with the signal's rotation by the attitude error removed, rms(q_c (b - b_true)) / at-rest RMS", AXES[d]),
+            Method::Simulation,
+            yaw_free,
+            "1",
+            None,
+            "drift.native",
+        );
+        cells.push(format!(
+            "{}_W measured {} = predicted {} (noise part {} um, yaw-rotated signal {} um, whole attitude-error rotation {} um; {} with the rotation removed)",
+            AXES[d],
+            fmt(measured),
+            fmt(pred[d]),
+            fmt(rms(noise[d])),
+            fmt(rms(yaw_part[d])),
+            fmt(rms(rot[d])),
+            fmt(yaw_free)
+        ));
+    }
+    let psi_rms = (psi_sq / n as f64).sqrt().to_degrees();
+    cx.b.fig(
+        "tremor_db.yaw_error_rms",
+        id,
+        "yaw error (rotation about Z_W of q_c q_true^-1) RMS over the analysis window, noisy run",
+        Method::MonteCarlo,
+        psi_rms,
+        "deg",
+        None,
+        "drift.native",
+    );
+    let findings = vec![format!(
+        "why the {{W}} ratios exceed the {{B}} ones: the {{W}} output is the {{B}} one rotated by the estimated attitude, whose yaw nobody measures; over the window the yaw error is {} deg RMS, max {} deg (the random walk of the leaked yaw rate, intensity q_z tau_yaw^2 = {} rad^2/s, has an expected RMS of {} deg over {}-{} s; one realisation), and it turns the {} um RMS X_W tremor into Y_W. The signal rotated by the yaw error alone, added in quadrature to the {{B}} noise part, predicts the {{W}} ratios: {}. Not a defect of the loop: accelerometers do not observe heading; the {{B}} output is the yaw-free one",
+        fmt(psi_rms),
+        fmt(psi_max.to_degrees()),
+        fmt(q.z * tau * tau),
+        fmt(psi_rms_model.to_degrees()),
+        fmt(t0_s),
+        fmt(t_end),
+        fmt(rms_axis(&noisy.truth[0], None, 0) * 1e6),
+        cells.join("; ")
+    )];
+    (findings, pred)
 }
 
 /// The in-band floor of the linearised error model, per axis, m RMS (the register's formula):
@@ -627,6 +936,7 @@ fn e2e_db(cx: &mut Ctx) {
     ];
     let floor = in_band_floor(&AccelParams::adxl202e_paper());
     let mut acc = Acceptance::new();
+    let mut acc_paper = Acceptance::new();
     let mut findings = vec![format!(
         "floor of the linearised error model, 8-12 Hz: {} / {} / {} um (x / y / z)",
         fmt(floor[0] * 1e6),
@@ -641,7 +951,7 @@ fn e2e_db(cx: &mut Ctx) {
                     &cfg,
                     &rest,
                     AccelParams::adxl202e_paper(),
-                    splitmix64(SEED_DRIFT + 40 + r as u64),
+                    SEED_DRIFT + 40 + r as u64,
                     n,
                     0,
                 );
@@ -664,6 +974,13 @@ fn e2e_db(cx: &mut Ctx) {
                 "drift.native",
             );
             let ratio = um(m) / (floor[d] * 1e6);
+            if vi == 1 {
+                acc_paper.native(
+                    format!("8-12 Hz RMS over the floor, {}", AXES[d]),
+                    ratio,
+                    Bound::Within { target: 1.0, tol: 0.1 },
+                );
+            }
             if vi == 0 {
                 cx.b.fig(
                     &format!("res.e2e_db.floor_{}", AXES[d]),
@@ -690,6 +1007,45 @@ fn e2e_db(cx: &mut Ctx) {
             ));
         }
     }
+    for fb in cx.fmu.map(|f| f.drift.e2e.as_slice()).unwrap_or_default() {
+        for d in 0..3 {
+            let ms: Vec<f64> = fb.band_ms_m2.iter().map(|b| b[d]).collect();
+            let (m, ci) = mean_interval(&ms, 0.95);
+            let um = |x: f64| sqrt_floor0(x) * 1e6;
+            cx.b.fig(
+                &format!("res.e2e_db.fmu.{}.band_rms_{}", fb.fmi, AXES[d]),
+                id,
+                &format!(
+                    "tip noise at rest, RMS in 8-12 Hz, {}, TremorImu {} FMU, default parameters (drift-bounded)",
+                    AXES[d], fb.fmi
+                ),
+                Method::Fmu,
+                um(m),
+                "um",
+                Some(ci.map(um)),
+                "fmu",
+            );
+            let ratio = um(m) / (floor[d] * 1e6);
+            acc.fmu(
+                format!(
+                    "drift-bounded 8-12 Hz RMS over the floor through the {} FMU, {}",
+                    fb.fmi, AXES[d]
+                ),
+                ratio,
+                Bound::Within { target: 1.0, tol: 0.1 },
+            );
+            findings.push(format!(
+                "TremorImu {} FMU ({} runs of {} samples, the native seeds) {}: 8-12 Hz RMS {} um {} ({} of the floor)",
+                fb.fmi,
+                fb.band_ms_m2.len(),
+                fb.samples,
+                AXES[d],
+                fmt(um(m)),
+                fmt_ci(&ci.map(um)),
+                fmt(ratio)
+            ));
+        }
+    }
     cx.b.check(
         "chk.e2e_db.floor_positive",
         id,
@@ -697,5 +1053,6 @@ fn e2e_db(cx: &mut Ctx) {
         floor.iter().all(|f| f.is_finite() && *f > 0.0),
         format!("{floor:?}"),
     );
+    cx.variants.push((id.into(), "paper (open loop)".into(), acc_paper));
     cx.verdict(id, acc, findings);
 }

@@ -17,6 +17,9 @@ pub struct FmuResults {
     pub tremor: Vec<FmuTremor>,
     pub checks: Vec<FmuCheck>,
     pub figures: Vec<FmuFigure>,
+    /// The drift-bounded estimator through the TremorImu FMUs (`fmu_drift`).
+    #[serde(default)]
+    pub drift: FmuDrift,
 }
 
 #[derive(Clone, Debug, Serialize, Deserialize)]
@@ -76,4 +79,50 @@ pub struct FmuFigure {
     pub value: f64,
     pub unit: String,
     pub ci95: Option<[f64; 2]>,
+}
+
+/// The drift-bounded estimator (issue 11) through the TremorImu FMUs, default parameters.
+#[derive(Clone, Debug, Default, Serialize, Deserialize)]
+pub struct FmuDrift {
+    /// R-DRIFT-REST, per orientation and FMI version.
+    pub rest: Vec<FmuTilt>,
+    /// R-TREMOR-DB, per FMI version.
+    pub tremor: Vec<FmuTremorDb>,
+    /// R-RES-E2E-DB, per FMI version.
+    pub e2e: Vec<FmuBandRest>,
+}
+
+/// Tilt error at rest through the FMU, after the 10 s settling.
+#[derive(Clone, Debug, Default, Serialize, Deserialize)]
+pub struct FmuTilt {
+    pub fmi: String,
+    /// Index into the orientations of R-DRIFT-REST.
+    pub orientation: usize,
+    pub samples: usize,
+    pub max_deg: f64,
+    pub rms_deg: f64,
+}
+
+/// R-TREMOR-DB through the FMU, per frame ({W}, {B}) and axis; output k against the truth at
+/// (k - 1) T.
+#[derive(Clone, Debug, Default, Serialize, Deserialize)]
+pub struct FmuTremorDb {
+    pub fmi: String,
+    pub samples: usize,
+    /// Noise-free RMS error against the band-passed truth, um.
+    pub noise_free_err_um: [[f64; 3]; 2],
+    /// RMS error with noise, um.
+    pub err_um: [[f64; 3]; 2],
+    /// RMS of the output at rest with noise, um.
+    pub rest_um: [[f64; 3]; 2],
+    /// Estimated over true peak-to-peak along X, per frame.
+    pub ptp_ratio: [f64; 2],
+}
+
+/// R-RES-E2E-DB through the FMU: 8-12 Hz power of each run at rest, m^2, per axis.
+#[derive(Clone, Debug, Default, Serialize, Deserialize)]
+pub struct FmuBandRest {
+    pub fmi: String,
+    pub samples: usize,
+    pub band_ms_m2: Vec<[f64; 3]>,
 }

@@ -752,5 +752,9 @@ pub fn run_all(cfg: &RunConfig, root: &Path, out: &Path, progress: &Progress) ->
             r.tremor.push(tremor_metrics(label, col(v, TIP_X)?, &tremor, start));
         }
     }
+    if progress.enabled {
+        eprintln!("verify: running the drift-bounded FMU jobs (R-DRIFT-REST, R-TREMOR-DB, R-RES-E2E-DB)");
+    }
+    r.drift = crate::fmu_drift::run(cfg, root, &mut r.checks)?;
     Ok(r)
 }

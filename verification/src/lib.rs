@@ -9,6 +9,7 @@ pub mod config;
 pub mod evaluate;
 pub mod fmi_crate;
 pub mod fmu;
+pub mod fmu_drift;
 pub mod fmu_jobs;
 pub mod reference;
 pub mod register;

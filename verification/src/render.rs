@@ -109,6 +109,32 @@ pub fn markdown(r: &Report) -> String {
         };
         let _ = writeln!(s, "| {} | {} | {} |", q.id, q.title, v);
     }
+    if !r.variants.is_empty() {
+        let _ = writeln!(
+            s,
+            "\n## Verdicts per estimator variant\n\nThe same acceptance criteria applied to each estimator variant; the requirement's verdict is the product default's, the others are reported.\n\n| ID | Variant | Verdict | Criteria not met |\n|---|---|---|---|"
+        );
+        for v in &r.variants {
+            let label = if v.verdict == Verdict::NotMet {
+                format!("**{}**", v.verdict.label())
+            } else {
+                v.verdict.label().into()
+            };
+            let _ = writeln!(
+                s,
+                "| {} | {}{} | {} | {} |",
+                v.requirement,
+                v.variant,
+                if v.decides { "" } else { " (reported)" },
+                label,
+                if v.failing.is_empty() {
+                    "-".to_string()
+                } else {
+                    v.failing.join("; ")
+                }
+            );
+        }
+    }
     let _ = writeln!(
         s,
         "\n## Table I, three ways\n\nUnits as printed (deg^2, mm^2, deg, mm, %). Monte Carlo with 95 % interval.\n\n| Cell | Paper | Closed form as printed | Covariance (as built) | Monte Carlo (native) | Monte Carlo (FMU) | Verdict |\n|---|---|---|---|---|---|---|"
@@ -236,7 +262,27 @@ pub fn html(r: &Report, p: &Plots) -> String {
         }
         s.push_str("</ul></td></tr>");
     }
-    s.push_str("</table><h2>Table I comparison</h2>");
+    s.push_str("</table>");
+    if !r.variants.is_empty() {
+        s.push_str("<h2>Verdicts per estimator variant</h2><p>The same acceptance criteria applied to each estimator variant; the requirement's verdict is the product default's, the others are reported.</p><table><tr><th>ID</th><th>Variant</th><th>Verdict</th><th>Criteria not met</th></tr>");
+        for v in &r.variants {
+            let class = serde_json::to_value(v.verdict)
+                .ok()
+                .and_then(|x| x.as_str().map(String::from))
+                .unwrap_or_default();
+            let _ = write!(
+                s,
+                "<tr><td>{}</td><td>{}{}</td><td class=\"{class}\">{}</td><td>{}</td></tr>",
+                esc(&v.requirement),
+                esc(&v.variant),
+                if v.decides { "" } else { " (reported)" },
+                v.verdict.label(),
+                esc(&v.failing.join("; "))
+            );
+        }
+        s.push_str("</table>");
+    }
+    s.push_str("<h2>Table I comparison</h2>");
     let groups: Vec<(String, Vec<f64>, Option<(f64, f64)>)> = p
         .table1
         .iter()

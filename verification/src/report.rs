@@ -133,6 +133,66 @@ pub struct Report {
     pub configurations: BTreeMap<String, String>,
     /// Host and timing details; redacted in the snapshots.
     pub host: BTreeMap<String, String>,
+    /// Verdict per estimator variant where a requirement is evaluated for more than one.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub variants: Vec<VariantVerdict>,
+}
+
+/// One estimator variant on one requirement's acceptance criterion.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct VariantVerdict {
+    pub requirement: String,
+    pub variant: String,
+    pub verdict: Verdict,
+    /// Whether this row is the requirement's own (decided) verdict or reported beside it.
+    pub decides: bool,
+    /// The criteria that do not hold (empty when met).
+    pub failing: Vec<String>,
+}
+
+/// Rows of the variant table: for each requirement with other variants, its own verdict (the
+/// drift-bounded product default) and each other variant's verdict on the same criteria (met
+/// when every criterion holds; not evaluated when a figure is missing or not finite).
+pub fn variant_rows(
+    requirements: &[RequirementResult],
+    others: Vec<(String, String, crate::verdict::Acceptance)>,
+) -> Vec<VariantVerdict> {
+    let mut rows = Vec::new();
+    for (req, variant, acc) in others {
+        let Some(r) = requirements.iter().find(|r| r.id == req) else {
+            continue;
+        };
+        if !rows.iter().any(|v: &VariantVerdict| v.requirement == req) {
+            rows.push(VariantVerdict {
+                requirement: req.clone(),
+                variant: "drift-bounded (product default)".into(),
+                verdict: r.verdict,
+                decides: true,
+                failing: r.criteria.iter().filter(|c| !c.holds).map(|c| c.what.clone()).collect(),
+            });
+        }
+        let verdict = if acc.criteria.is_empty() || acc.criteria.iter().any(|c| c.value.is_none_or(|x| !x.is_finite()))
+        {
+            Verdict::NotEvaluated
+        } else if acc.criteria.iter().all(|c| c.holds) {
+            Verdict::Met
+        } else {
+            Verdict::NotMet
+        };
+        rows.push(VariantVerdict {
+            requirement: req,
+            variant,
+            verdict,
+            decides: false,
+            failing: acc
+                .criteria
+                .iter()
+                .filter(|c| !c.holds)
+                .map(|c| c.what.clone())
+                .collect(),
+        });
+    }
+    rows
 }
 
 /// Series for the HTML plots (not part of the JSON).
