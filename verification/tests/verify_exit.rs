@@ -34,7 +34,9 @@ fn no_fmu_exits_non_zero_unless_partial_is_allowed() {
             m.iter()
                 .any(|m| m["blocks_verdict"] == true && m["reason"].as_str().unwrap().contains("--no-fmu"))
         });
-        assert_eq!(blocked, id == "R-BW" || id == "R-TREMOR", "{id}: {q}");
+        // The register's `fmu = "required"` entries.
+        let required = ["R-BW", "R-TREMOR", "R-DRIFT-REST", "R-TREMOR-DB", "R-RES-E2E-DB"];
+        assert_eq!(blocked, required.contains(&id), "{id}: {q}");
         assert_eq!(q["verdict"] == "not_evaluated", blocked, "{id}");
     }
     let (status, stderr, _) = verify(&["--allow-partial"], "verify-no-fmu-partial");
