@@ -1056,3 +1056,37 @@ fn e2e_db(cx: &mut Ctx) {
     cx.variants.push((id.into(), "paper (open loop)".into(), acc_paper));
     cx.verdict(id, acc, findings);
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The yaw explanation of R-TREMOR-DB in the full configuration (30 s; the test
+    /// configuration's 15 s is in the report snapshot): the {W} ratio predicted from the yaw
+    /// error alone is within 3 % of the measured one on every {W} axis.
+    #[test]
+    fn yaw_error_predicts_the_world_frame_ratios_full_configuration() {
+        let cfg = RunConfig::full();
+        let reg = Register::load().unwrap();
+        let progress = Progress { enabled: false };
+        let mut cx = Ctx::new(&cfg, &reg, Err("not run in this test"), &progress);
+        tremor_db(&mut cx);
+        let fig = |id: &str| cx.b.figures.iter().find(|f| f.id == id).map(|f| f.value).expect(id);
+        for a in AXES {
+            let measured = fig(&format!("tremor_db.w.{a}.err_rms")) / fig(&format!("tremor_db.w.{a}.rest_rms"));
+            let predicted = fig(&format!("tremor_db.w.{a}.ratio_predicted_by_yaw"));
+            let removed = fig(&format!("tremor_db.w.{a}.ratio_yaw_removed"));
+            println!(
+                "{a}_W: measured {measured:.4}, predicted from the yaw error {predicted:.4}, rotation removed {removed:.4}"
+            );
+            assert!(
+                (predicted / measured - 1.0).abs() < 0.03,
+                "{a}_W: {predicted} vs {measured}"
+            );
+        }
+        println!("yaw error RMS {:.2} deg", fig("tremor_db.yaw_error_rms"));
+        for f in &cx.results["R-TREMOR-DB"].1 {
+            println!("{f}");
+        }
+    }
+}
