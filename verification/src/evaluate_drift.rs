@@ -1090,3 +1090,61 @@ mod tests {
         }
     }
 }
+
+#[cfg(test)]
+mod soak_trend {
+    use super::*;
+
+    /// Diagnostic for R-SOAK (run with `-- --ignored --nocapture`): the 8-12 Hz RMS of the {B}
+    /// tremor output in 120 s windows from 10 s to 610 s at rest, Z_B up, over 8 seeds: the mean
+    /// over seeds of each window's RMS relative to the first window's.
+    #[test]
+    #[ignore]
+    fn soak_window_rms_over_seeds() {
+        let seeds = 8;
+        let nw = (120.0 / T_S) as usize;
+        let settle = (SETTLE_S / T_S) as usize;
+        let windows = 5;
+        let q = UnitQuaternion::identity();
+        let rows: Vec<[[f64; 3]; 5]> = (0..seeds)
+            .into_par_iter()
+            .map(|s| {
+                let cfg = known(&EstimatorConfig::drift_bounded_default(), &BodyState::at_rest(q));
+                let f = specific_forces(&cfg.geometry, &BodyState::at_rest(q));
+                let mut est = AllAccelerometerEstimator::new(cfg).expect("valid");
+                let mut sensors =
+                    AccelerometerArray::new(AccelParams::adxl202e_paper(), T_S, SEED_DRIFT + 100 + s).expect("valid");
+                let mut cur: [Vec<f64>; 3] = Default::default();
+                let mut out = [[0.0; 3]; 5];
+                let mut w = 0;
+                for k in 0..settle + windows * nw {
+                    let e = est.step(&sensors.sample(&f));
+                    if k >= settle {
+                        for d in 0..3 {
+                            cur[d].push(e.tremor_tip_displacement_b_m[d]);
+                        }
+                        if cur[0].len() == nw {
+                            for d in 0..3 {
+                                out[w][d] = band_rms(&cur[d], 4096);
+                                cur[d].clear();
+                            }
+                            w += 1;
+                        }
+                    }
+                }
+                out
+            })
+            .collect();
+        for w in 0..windows {
+            let rel: Vec<String> = (0..3)
+                .map(|d| {
+                    let r: Vec<f64> = rows.iter().map(|x| x[w][d] / x[0][d]).collect();
+                    let m = r.iter().sum::<f64>() / r.len() as f64;
+                    let sd = (r.iter().map(|v| (v - m).powi(2)).sum::<f64>() / (r.len() - 1) as f64).sqrt();
+                    format!("{} {m:.4} +- {:.4}", AXES[d], sd / (r.len() as f64).sqrt())
+                })
+                .collect();
+            println!("window {w}: {}", rel.join(", "));
+        }
+    }
+}
