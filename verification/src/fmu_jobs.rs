@@ -764,5 +764,9 @@ pub fn run_all(cfg: &RunConfig, root: &Path, out: &Path, progress: &Progress) ->
             detail: e,
         });
     }
+    if progress.enabled {
+        eprintln!("verify: running the drift-bounded FMU jobs (R-DRIFT-REST, R-TREMOR-DB, R-RES-E2E-DB)");
+    }
+    r.drift = crate::fmu_drift::run(cfg, root, &mut r.checks)?;
     Ok(r)
 }

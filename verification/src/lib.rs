@@ -15,6 +15,7 @@ pub mod evaluate;
 pub mod fmi_crate;
 pub mod fmu;
 pub mod fmu_cancel;
+pub mod fmu_drift;
 pub mod fmu_jobs;
 pub mod identification;
 pub mod recommended;
