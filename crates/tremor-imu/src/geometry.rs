@@ -419,4 +419,36 @@ mod tests {
         }
         assert_eq!(Channel::of(0, 1), None);
     }
+
+    /// Mutation testing (issue 17): `direction`, `channel_position`, `positions` and `tip` had
+    /// no test of their own (cargo-mutants replaced their bodies unnoticed).
+    #[test]
+    fn channel_directions_positions_and_tip_follow_the_layout() {
+        let g = Geometry::new(
+            Vector3::new(0.003, -0.011, 0.002),
+            Vector3::new(-0.013, 0.007, -0.001),
+            Vector3::new(0.004, 0.002, 0.09),
+            0.14,
+        )
+        .unwrap();
+        for c in Channel::ALL {
+            let mut e = Vector3::zeros();
+            e[c.axis()] = 1.0;
+            assert_eq!(c.direction(), e, "{}", c.name());
+            assert_eq!(g.channel_position(c), g.position(c.sensor()), "{}", c.name());
+        }
+        assert_eq!(Channel::A2y.direction(), Vector3::y());
+        assert_eq!(g.channel_position(Channel::A3x), Vector3::new(0.004, 0.002, 0.09));
+        assert_eq!(g.position(1), Vector3::new(-0.013, 0.007, -0.001));
+        assert_eq!(
+            *g.positions(),
+            [g.position(0), g.position(1), g.position(2)],
+            "positions() and position(i) agree"
+        );
+        assert_eq!(g.positions()[0], Vector3::new(0.003, -0.011, 0.002));
+        assert_eq!(g.tip_distance_m(), 0.14);
+        assert_eq!(g.tip(), Vector3::new(0.0, 0.0, 0.14));
+        let back = Geometry::try_from(GeometryParams::from(g)).unwrap();
+        assert_eq!(back, g);
+    }
 }

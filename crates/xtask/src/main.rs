@@ -55,7 +55,7 @@ enum Task {
     CheckMemory,
     /// Design study (sensor x geometry x tip x sample rate); writes target/design/designs.{json,html}.
     Design,
-    /// Mutation testing (cargo-mutants, -j 1, nice 15) of the estimator, geometry, analysis,
+    /// Mutation testing (cargo-mutants, -j 1, nice 19) of the estimator, geometry, analysis,
     /// filter, evaluation, statistics and signal files; slow, not part of `test`. Results in
     /// target/mutants/<file>/mutants.out.
     Mutants {

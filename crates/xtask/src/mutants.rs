@@ -2,22 +2,38 @@
 //! results users see: the estimator and its analysis, and the verification's evaluation and
 //! statistics. Slow (one build and test run per mutant), so not part of `cargo xtask test`.
 //!
-//! Runs `nice -n 15 cargo mutants -j 1` (the machine is shared), one file at a time, smallest
+//! Runs `nice -n 19 cargo mutants -j 1` (the machine is shared), one file at a time, smallest
 //! first, each into `target/mutants/<file>/mutants.out` (caught.txt, missed.txt, timeout.txt,
-//! unviable.txt, outcomes.json). Installs cargo-mutants when it is missing.
+//! unviable.txt, outcomes.json), each judged by a deliberate test set (below: one rebuild of
+//! the package's test harness per mutant instead of every test binary). Installs
+//! cargo-mutants when it is missing. Counts and the survivors kept, with why: verification/mutants.md.
 
 use crate::{Result, cargo, root, run};
 use std::process::Command;
 
-/// The files under mutation, with the package whose tests judge them.
-pub const FILES: [(&str, &str); 7] = [
-    ("crates/tremor-imu/src/filter.rs", "tremor-imu"),
-    ("crates/tremor-imu/src/geometry.rs", "tremor-imu"),
-    ("verification/src/signal.rs", "verification"),
-    ("verification/src/stats.rs", "verification"),
-    ("crates/tremor-imu/src/analysis.rs", "tremor-imu"),
-    ("crates/tremor-imu/src/estimator.rs", "tremor-imu"),
-    ("verification/src/evaluate.rs", "verification"),
+/// The unit tests of the package (`cargo test --lib`).
+const LIB: &[&str] = &["--lib"];
+
+/// The files under mutation, with the package whose tests judge them and the test targets
+/// that do (cargo arguments, given to the build and the test run of every mutant): the unit
+/// tests beside the code, plus the trajectory inversion for the estimator and the report
+/// snapshot and exit-code tests for the evaluation.
+pub const FILES: [(&str, &str, &[&str]); 7] = [
+    ("crates/tremor-imu/src/filter.rs", "tremor-imu", LIB),
+    ("crates/tremor-imu/src/geometry.rs", "tremor-imu", LIB),
+    ("verification/src/signal.rs", "verification", LIB),
+    ("verification/src/stats.rs", "verification", LIB),
+    ("crates/tremor-imu/src/analysis.rs", "tremor-imu", LIB),
+    (
+        "crates/tremor-imu/src/estimator.rs",
+        "tremor-imu",
+        &["--lib", "--test=inversion"],
+    ),
+    (
+        "verification/src/evaluate.rs",
+        "verification",
+        &["--lib", "--test=report", "--test=verify_exit"],
+    ),
 ];
 
 /// `only`: run just the files whose path contains one of these (all when empty); `extra`: more
@@ -32,26 +48,27 @@ pub fn mutants(only: &[String], extra: &[String]) -> Result<()> {
     }
     let selected: Vec<_> = FILES
         .iter()
-        .filter(|(f, _)| only.is_empty() || only.iter().any(|o| f.contains(o.as_str())))
+        .filter(|(f, _, _)| only.is_empty() || only.iter().any(|o| f.contains(o.as_str())))
         .collect();
     if selected.is_empty() {
         return Err(format!("no file of {FILES:?} matches {only:?}"));
     }
     // FMUs for the verification tests (the report test runs them in-process).
-    if selected.iter().any(|(_, p)| *p == "verification") {
+    if selected.iter().any(|(_, p, _)| *p == "verification") {
         crate::fmu::build_all()?;
     }
     let mut failed = Vec::new();
-    for (file, package) in selected {
+    for (file, package, tests) in selected {
         let name = file.replace('/', "__");
         let out = root().join("target").join("mutants").join(&name);
         std::fs::create_dir_all(&out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
         // cargo-mutants exits non-zero when a mutant survives: keep going, report at the end.
         let r = run(Command::new("nice")
             .args([
-                "-n", "15", "cargo", "mutants", "-j", "1", "--file", file, "-p", package, "-o",
+                "-n", "19", "cargo", "mutants", "-j", "1", "--file", file, "-p", package, "-o",
             ])
             .arg(&out)
+            .args(tests.iter().map(|t| format!("--cargo-arg={t}")))
             .args(extra));
         if r.is_err() {
             failed.push(*file);
