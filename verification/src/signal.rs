@@ -163,6 +163,43 @@ mod tests {
         assert!((mid / 2e-3 - 1.0).abs() < 0.05, "level {mid}");
     }
 
+    /// Mutation testing (issue 17): the band edges are inclusive at both ends, bin k sits at
+    /// k / (segment T), and the Nyquist and DC bins are counted once (a one-sided PSD).
+    #[test]
+    fn band_power_bins_and_one_sided_ends() {
+        let w = Welch { segment: 8, t_s: 0.25 };
+        assert_eq!(w.freq(1), 0.5);
+        assert_eq!(w.freq(4), 2.0);
+        let flat = [1.0; 5];
+        // Bins 1, 2, 3 (0.5, 1.0, 1.5 Hz) lie in [0.5, 1.5], each weighted by df = 0.5 Hz.
+        assert_eq!(w.band_power(&flat, 0.5, 1.5), 1.5);
+        assert_eq!(w.band_power(&flat, 0.6, 1.4), 0.5);
+        assert_eq!(w.band_power(&flat, 3.0, 4.0), 0.0);
+        // The cosine at the Nyquist frequency, x = (-1)^i, through the Hann window (sum n/2,
+        // sum of squares U = 3n/8): |X_4|^2 = 16 in the Nyquist bin, counted once, and
+        // |X_3|^2 = 4 leaked into bin 3, counted twice; 16 T / U df = 2/3, and with bin 3 the
+        // whole window-weighted mean square, 1.
+        let x: Vec<f64> = (0..64).map(|i| if i % 2 == 0 { 1.0 } else { -1.0 }).collect();
+        let p = w.psd(&x);
+        assert!((w.band_power(&p, 2.0, 2.0) - 2.0 / 3.0).abs() < 1e-12, "{p:?}");
+        assert!((w.band_power(&p, 1.5, 2.0) - 1.0).abs() < 1e-12, "{p:?}");
+        assert!(w.band_power(&p, 0.0, 1.0).abs() < 1e-12, "{p:?}");
+        assert!((w.weighted_mean_square(&x) - 1.0).abs() < 1e-12);
+        // A constant has nothing but its mean, which each segment removes.
+        assert!(w.psd(&[3.0; 64]).iter().all(|v| v.abs() < 1e-24));
+    }
+
+    #[test]
+    fn fft_of_an_impulse_and_a_tone() {
+        let mut x = vec![Complex::new(0.0, 0.0); 8];
+        x[1] = Complex::new(1.0, 0.0);
+        fft(&mut x);
+        for (k, v) in x.iter().enumerate() {
+            let e = Complex::from_polar(1.0, -2.0 * PI * k as f64 / 8.0);
+            assert!((v - e).norm() < 1e-12, "bin {k}: {v}");
+        }
+    }
+
     #[test]
     fn sine_fit_recovers_amplitude_and_phase() {
         let t: Vec<f64> = (0..1000).map(|k| k as f64 * 1e-3).collect();

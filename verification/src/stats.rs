@@ -293,6 +293,74 @@ mod tests {
         assert_eq!(Interval::new(1.0, 4.0).map(|x| -x), Interval::new(-4.0, -1.0));
     }
 
+    /// Mutation testing (issue 17): the interval ends and the variance interval had no test of
+    /// their own (only the report snapshot saw them).
+    #[test]
+    fn interval_contains_its_ends_only() {
+        let i = Interval::new(1.0, 2.0);
+        assert!(i.contains(1.0) && i.contains(1.5) && i.contains(2.0));
+        assert!(!i.contains(0.999) && !i.contains(2.001) && !i.contains(f64::NAN));
+    }
+
+    #[test]
+    fn variance_interval_matches_tabulated_chi2() {
+        // n = 1001, s^2 = 2: [1000 * 2 / 1089.531, 1000 * 2 / 914.257] (chi2 tables, k = 1000).
+        let ci = variance_interval(2.0, 1001, Z95);
+        assert!((ci.lo - 2000.0 / 1089.531).abs() < 2e-5, "{ci:?}");
+        assert!((ci.hi - 2000.0 / 914.257).abs() < 3e-5, "{ci:?}");
+    }
+
+    #[test]
+    fn t_quantile_is_nan_at_the_ends_and_mean_interval_of_two_runs() {
+        assert!(t_quantile(0.0, 3.0).is_nan() && t_quantile(1.0, 3.0).is_nan());
+        assert!(t_quantile(-0.5, 3.0).is_nan() && t_quantile(1.5, 3.0).is_nan());
+        // Two runs give an interval: m = 2, s = sqrt 2, s / sqrt 2 = 1, t_{0.975}(1) = 12.7062.
+        let (m, ci) = mean_interval(&[1.0, 3.0], 0.95);
+        assert_eq!(m, 2.0);
+        assert!((ci.lo - (2.0 - 12.706_205)).abs() < 1e-5 && (ci.hi - (2.0 + 12.706_205)).abs() < 1e-5);
+        let (m, ci) = mean_interval(&[1.0, 2.0, 3.0, 4.0], 0.95);
+        assert!((m - 2.5).abs() < 1e-12 && (ci.lo - 2.5 + 3.182446 * 0.645497).abs() < 1e-5);
+    }
+
+    #[test]
+    fn splitmix64_is_the_published_generator() {
+        // SplitMix64 seeded with 0: first outputs 0xe220a8397b1dcdaf, 0x6e789e6aa1b965f4.
+        assert_eq!(splitmix64(0), 0xe220_a839_7b1d_cdaf);
+        assert_eq!(splitmix64(0x9E37_79B9_7F4A_7C15), 0x6e78_9e6a_a1b9_65f4);
+    }
+
+    #[test]
+    fn moments_push_merge_and_parallel_chunks_agree() {
+        let x = |i: u64| [i as f64 * 0.5 - 3.0, ((i * 7) % 11) as f64];
+        let mut all = Moments::<2>::default();
+        let (mut a, mut b) = (Moments::<2>::default(), Moments::<2>::default());
+        for i in 0..20 {
+            all.push(&x(i));
+            if i < 8 { a.push(&x(i)) } else { b.push(&x(i)) }
+        }
+        a.merge(&b);
+        assert_eq!(a, all);
+        assert_eq!(all.n, 20);
+        assert_eq!(all.sum[0], (0..20).map(|i| x(i)[0]).sum::<f64>());
+        assert_eq!(all.sum_sq[1], (0..20).map(|i| x(i)[1] * x(i)[1]).sum::<f64>());
+        assert_eq!(all.sum_cross[0][1], (0..20).map(|i| x(i)[0] * x(i)[1]).sum::<f64>());
+        // Variance of [0, 0.5, ..., 9.5] - 3: 20 * 21 / 12 * 0.25 = 8.75.
+        assert!((all.variance(0) - 8.75).abs() < 1e-12, "{}", all.variance(0));
+        // Across chunks (two full, one short) and thread counts: the serial moments, bit for bit.
+        let trials = 2 * CHUNK + 5;
+        let mut serial = Moments::<2>::default();
+        for i in 0..trials {
+            serial.push(&x(i));
+        }
+        for threads in [1, 3] {
+            let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+            let bar = indicatif::ProgressBar::hidden();
+            let par = pool.install(|| parallel_moments(trials, Some(&bar), x));
+            assert_eq!(par, serial, "{threads} threads");
+            assert_eq!(bar.position(), trials);
+        }
+    }
+
     #[test]
     fn round_sig_rounds() {
         assert_eq!(round_sig(1.234_567_89e-9, 4), 1.235e-9);
