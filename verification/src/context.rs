@@ -9,7 +9,7 @@ use serde::{Deserialize, Serialize};
 pub const CONTEXT_TOML: &str = include_str!("../context.toml");
 
 /// Plot keys a headline may name (see `crate::summary::plot_svg`).
-pub const PLOT_KEYS: &[&str] = &["table1", "psd", "gain", "phase", "tremor", "tilt"];
+pub const PLOT_KEYS: &[&str] = &["table1", "psd", "gain", "phase", "tremor", "tilt", "cancel"];
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 struct File {

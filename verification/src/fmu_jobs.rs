@@ -68,6 +68,9 @@ pub fn input_columns(u: &[[f64; 13]]) -> BTreeMap<String, Vec<f64>> {
         .collect()
 }
 
+/// The models whose FMUs the verify run loads (hashed in the identification block).
+pub const RUN_MODELS: [&str; 3] = ["TremorImu", "TremorImuEstimator", "Manipulator"];
+
 /// The FMUs of `model` that exist, as (label "fmi2" / "fmi3", path).
 pub fn built_fmus(root: &Path, model: &str) -> Vec<(String, PathBuf)> {
     [2, 3]

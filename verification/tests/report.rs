@@ -24,7 +24,7 @@ fn run(threads: usize, fmu: &FmuResults) -> (Report, Plots) {
         .expect("pool");
     let cfg = RunConfig::test();
     // Identified as the verify binary does it, before the run.
-    let fmus: Vec<_> = ["TremorImu", "TremorImuEstimator"]
+    let fmus: Vec<_> = fmu_jobs::RUN_MODELS
         .iter()
         .flat_map(|m| fmu_jobs::built_fmus(&root(), m))
         .map(|(_, p)| p)
@@ -72,9 +72,14 @@ fn test_configuration_report() {
     // Every requirement of the register was evaluated.
     let reg = Register::load().unwrap();
     assert_eq!(one.requirements.len(), reg.requirements.len());
-    // The identification names what produced the report: the FMU files it loaded (four: two
-    // models, two FMI versions), hashed; the commit where there is a repository.
-    assert_eq!(one.identification.fmus.len(), 4, "{:?}", one.identification.fmus);
+    // The identification names what produced the report: the FMU files it loaded (each model of
+    // the run, two FMI versions), hashed; the commit where there is a repository.
+    assert_eq!(
+        one.identification.fmus.len(),
+        2 * fmu_jobs::RUN_MODELS.len(),
+        "{:?}",
+        one.identification.fmus
+    );
     for f in &one.identification.fmus {
         assert_eq!(f.sha256.len(), 64, "{f:?}");
     }
@@ -146,7 +151,7 @@ fn html_report_renders_in_chromium() {
         assert_eq!(c.len(), 1, "card of {}", q.id);
         assert_eq!(c[0].target, Some(true), "evidence of {} not found or not visible", q.id);
     }
-    // Every plot: one per headline on the summary page, and the six of the evidence part.
+    // Every plot: one per headline on the summary page, and each of the evidence part.
     let plots = of("plot");
     for h in &r.context.headlines {
         assert!(

@@ -167,7 +167,7 @@ pub fn check(py: &std::path::Path) -> Result<()> {
     let mut summary = String::new();
     let mut failed = Vec::new();
     for fmi in [2, 3] {
-        for model in ["TremorImu", "TremorImuEstimator"] {
+        for model in tremor_imu_fmu::models::MODELS.iter().map(|m| m.identifier) {
             // The FMUs of fmu/dist with debug information (fmu.rs), for stacks with lines.
             let fmu: PathBuf = fmu::debug_dir().join(format!("fmi{fmi}/{model}.fmu"));
             let xml = dir.join(format!("fmi{fmi}-{model}.xml"));

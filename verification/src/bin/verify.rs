@@ -102,7 +102,7 @@ fn main() -> std::process::ExitCode {
     };
     // Identification before the run: the FMU files are hashed as the run will load them.
     let fmus: Vec<PathBuf> = if cfg.run_fmu {
-        ["TremorImu", "TremorImuEstimator"]
+        fmu_jobs::RUN_MODELS
             .iter()
             .flat_map(|m| fmu_jobs::built_fmus(&root, m))
             .map(|(_, p)| p)
