@@ -44,7 +44,14 @@ fn no_fmu_exits_non_zero_unless_partial_is_allowed() {
                 .any(|m| m["blocks_verdict"] == true && m["reason"].as_str().unwrap().contains("--no-fmu"))
         });
         // The register's `fmu = "required"` entries.
-        let required = ["R-BW", "R-TREMOR", "R-DRIFT-REST", "R-TREMOR-DB", "R-RES-E2E-DB"];
+        let required = [
+            "R-BW",
+            "R-TREMOR",
+            "R-DRIFT-REST",
+            "R-TREMOR-DB",
+            "R-RES-E2E-DB",
+            "R-CANCEL",
+        ];
         assert_eq!(blocked, required.contains(&id), "{id}: {q}");
         assert_eq!(q["verdict"] == "not_evaluated", blocked, "{id}");
     }
