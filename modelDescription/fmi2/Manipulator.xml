@@ -90,19 +90,19 @@
       <Real unit="m" min="-100.0" max="100.0" start="0.0"/>
     </ScalarVariable>
     <!-- 12 -->
-    <ScalarVariable name="instrument.attitude_wb.w" valueReference="11" description="True attitude q_WB of the instrument (MotionSource's body.attitude_wb), to carry the actuator's displacement from {B} into {W}; normalised by the FMU; zero is an error; held constant (zero-order hold) over each communication step, scalar part w w" causality="input" variability="continuous">
+    <ScalarVariable name="instrument.attitude_wb.w" valueReference="11" description="True attitude q_WB of the instrument (MotionSource's body.attitude_wb), to carry the actuator's displacement from {B} into {W}; normalised by the FMU; the zero quaternion holds the last valid attitude through a step (Warning; an error at initialisation); held constant (zero-order hold) over each communication step, scalar part w w" causality="input" variability="continuous">
       <Real unit="1" min="-1000000.0" max="1000000.0" start="1.0"/>
     </ScalarVariable>
     <!-- 13 -->
-    <ScalarVariable name="instrument.attitude_wb.x" valueReference="12" description="True attitude q_WB of the instrument (MotionSource's body.attitude_wb), to carry the actuator's displacement from {B} into {W}; normalised by the FMU; zero is an error; held constant (zero-order hold) over each communication step, vector part x" causality="input" variability="continuous">
+    <ScalarVariable name="instrument.attitude_wb.x" valueReference="12" description="True attitude q_WB of the instrument (MotionSource's body.attitude_wb), to carry the actuator's displacement from {B} into {W}; normalised by the FMU; the zero quaternion holds the last valid attitude through a step (Warning; an error at initialisation); held constant (zero-order hold) over each communication step, vector part x" causality="input" variability="continuous">
       <Real unit="1" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- 14 -->
-    <ScalarVariable name="instrument.attitude_wb.y" valueReference="13" description="True attitude q_WB of the instrument (MotionSource's body.attitude_wb), to carry the actuator's displacement from {B} into {W}; normalised by the FMU; zero is an error; held constant (zero-order hold) over each communication step, vector part y" causality="input" variability="continuous">
+    <ScalarVariable name="instrument.attitude_wb.y" valueReference="13" description="True attitude q_WB of the instrument (MotionSource's body.attitude_wb), to carry the actuator's displacement from {B} into {W}; normalised by the FMU; the zero quaternion holds the last valid attitude through a step (Warning; an error at initialisation); held constant (zero-order hold) over each communication step, vector part y" causality="input" variability="continuous">
       <Real unit="1" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- 15 -->
-    <ScalarVariable name="instrument.attitude_wb.z" valueReference="14" description="True attitude q_WB of the instrument (MotionSource's body.attitude_wb), to carry the actuator's displacement from {B} into {W}; normalised by the FMU; zero is an error; held constant (zero-order hold) over each communication step, vector part z" causality="input" variability="continuous">
+    <ScalarVariable name="instrument.attitude_wb.z" valueReference="14" description="True attitude q_WB of the instrument (MotionSource's body.attitude_wb), to carry the actuator's displacement from {B} into {W}; normalised by the FMU; the zero quaternion holds the last valid attitude through a step (Warning; an error at initialisation); held constant (zero-order hold) over each communication step, vector part z" causality="input" variability="continuous">
       <Real unit="1" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- 16 -->

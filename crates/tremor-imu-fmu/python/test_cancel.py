@@ -1,8 +1,9 @@
 """The tremor-cancellation system fmu/dist/ssp/TremorCancel_fmi{2,3}.ssp (MotionSource ->
 TremorImu -> TremorImuEstimator -> Manipulator, command = the estimator's
 tremor.cancel_command_b) in the three masters: ecos (FMI 2.0 and 3.0), libcosim (FMI 2.0) and
-FMPy (FMI 2.0 and 3.0, stage by stage with simulate_fmu: its SSP master sets every connected
-input to 0.0 before the first step, which TremorImu rejects, see test_system.py).
+FMPy (its SSP master, FMI 2.0: every connected input 0.0 in the first step, through which
+TremorImu and the Manipulator hold their start attitude, see test_system.py; and FMI 2.0 and 3.0
+stage by stage with simulate_fmu).
 
 Delay semantics (test_system.py): ecos and libcosim delay each connection by one step, so the
 command at t_k is computed from the motion of t_(k-2); the SSD's cancel.lead is the actuator's
@@ -21,7 +22,7 @@ import fmpy
 from fmpy import read_model_description
 from fmpy.ssp.ssd import read_ssd
 
-from test_system import DIST, H, READINGS, same_bits
+from test_system import DIST, H, READINGS, fmpy_stepped, same_bits, ssd_bound
 
 STEPS = 12000  # 12 s: the canceller converges within a few seconds (tau 0.5 s)
 FROM = 4000  # figures over 4-12 s
@@ -231,3 +232,47 @@ def test_fmpy_cancel_chain_stage_by_stage(fmi):
     e = run_ecos(fmi)
     for n in ACTUATOR_W:
         assert same_bits(man[n], e[("manipulator", n)]), n
+
+
+def test_fmpy_ssp_master_runs_the_cancel_chain():
+    """FMPy's SSP master on TremorCancel_fmi2.ssp (Jacobi, inputs 0.0 in the first step): it runs
+    the 12 s; each stage equals its FMU stepped alone as that master steps it (zeros in the step
+    from t = 0, then its sources' outputs one step late), and the cancellation beats the band-pass
+    output used directly."""
+    from fmpy.ssp.simulation import simulate_ssp
+
+    r = simulate_ssp(str(ssp_path(2)), stop_time=STEPS * H, step_size=H, parameter_set=ssd_bound(ssp_path(2)))
+    assert len(r) in (STEPS, STEPS + 1), len(r)  # `time += step_size` may give one step more
+    r = r[:STEPS]
+    rows = {(e, n): np.concatenate([[np.nan], r[f"{e}.{n}"]]) for e, ns in recorded().items() for n in ns}
+    est = fmpy_stepped(
+        "TremorImuEstimator",
+        parameters(2),
+        READINGS,
+        lambda k: [0.0] * 6 if k == 0 else [rows[("imu", n)][k] for n in READINGS],
+        COMMAND,
+        STEPS,
+    )
+    for n in COMMAND:
+        assert same_bits(rows[("estimator", n)][1:], est[n][1:]), n
+    sources = [("estimator", f"tremor.cancel_command_b.{a}") for a in XYZ]
+    sources += [("motion", f"truth.tip_displacement_w.{a}") for a in XYZ]
+    sources += [("motion", f"body.attitude_wb.{c}") for c in "wxyz"]
+    inputs = [f"command_b.{a}" for a in XYZ] + [f"instrument.tip_displacement_w.{a}" for a in XYZ]
+    inputs += [f"instrument.attitude_wb.{c}" for c in "wxyz"]
+    ssd = read_ssd(str(ssp_path(2)))
+    bound = [(e, b) for e in ssd.system.elements if e.name == "manipulator" for b in e.parameterBindings]
+    man_params = {p.name: float(p.value) for _, b in bound for s in b.parameterValues for p in s.parameters}
+    man = fmpy_stepped(
+        "Manipulator",
+        man_params,
+        inputs,
+        lambda k: [0.0] * len(inputs) if k == 0 else [rows[s][k] for s in sources],
+        ACTUATOR_W + ACTUATOR_B,
+        STEPS,
+    )
+    for n in ACTUATOR_W + ACTUATOR_B:
+        assert same_bits(rows[("manipulator", n)][1:], man[n][1:]), n
+    a = attenuation_db(rows)  # over 4-12 s (FROM on), as for the other masters
+    print(f"FMPy SSP master FMI 2: attenuation of the tip's 6-16 Hz motion {a:.2f} dB")
+    assert a > DIRECT_DB, a

@@ -317,13 +317,57 @@ def run_fmpy(noise=True):
     return rows, per_step
 
 
+def fmpy_stepped(model, params, inputs, given, outputs, steps):
+    """The FMI 2.0 `model` run alone as FMPy's SSP master steps it: `params` set before
+    initialisation (nothing else: the inputs keep their start values there), then for each step k
+    from t_k the `inputs` set to `given(k)` before the doStep. Returns {output: rows 0..steps},
+    row 0 NaN (not recorded by that master)."""
+    import fmpy.fmi2 as f2
+
+    path = str(DIST / "fmi2" / f"{model}.fmu")
+    md = read_model_description(path)
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    fmu = f2.FMU2Slave(
+        guid=md.guid, unzipDirectory=fmpy.extract(path), modelIdentifier=md.coSimulation.modelIdentifier, instanceName="alone"
+    )
+    fmu.instantiate()
+    fmu.setupExperiment(startTime=0.0)
+    fmu.setReal([vr[n] for n in params], list(params.values()))
+    fmu.enterInitializationMode()
+    fmu.exitInitializationMode()
+    out = {n: [np.nan] for n in outputs}
+    for k in range(steps):
+        fmu.setReal([vr[n] for n in inputs], given(k))
+        fmu.doStep(currentCommunicationPoint=k * H, communicationStepSize=H)
+        for n, x in zip(outputs, fmu.getReal([vr[n] for n in outputs])):
+            out[n].append(x)
+    fmu.terminate()
+    fmu.freeInstance()
+    return {n: np.array(x) for n, x in out.items()}
+
+
+def ssd_bound(ssp):
+    """Every parameter binding of the SSD as FMPy's `parameter_set` (FMPy does not apply them):
+    names prefixed with their element's name."""
+    from fmpy.ssp.ssd import Parameter, ParameterSet
+
+    return ParameterSet(
+        parameters=[
+            Parameter(name=f"{e.name}.{p.name}", type="Real", value=p.value)
+            for e in read_ssd(str(ssp)).system.elements
+            for b in e.parameterBindings
+            for s in b.parameterValues
+            for p in s.parameters
+        ]
+    )
+
+
 def test_fmpy_ssp():
     """FMPy 0.3.32's SSP master (Jacobi, like ecos and libcosim, but nothing is propagated in
     Initialization Mode and every connected input is 0.0 in the first step): TremorImu holds its
     start attitude through that zero quaternion (Warning) and the system runs its 2 s. The chained
     estimator equals the estimator FMU stepped alone on the readings it was given: zeros in the
     step from t = 0, then TremorImu's readings one step late."""
-    import fmpy.fmi2 as f2
 
     for noise, limit in [(True, NOISE_FLOOR_RMS_M), (False, TREMOR_RMS_LIMIT_M)]:
         rows, per_step = run_fmpy(noise)
@@ -331,30 +375,17 @@ def test_fmpy_ssp():
         for n in READINGS:
             seen = rows[("estimator", n)]
             assert same_bits(seen[1:], rows[("imu", n)][1:]), n  # copied after every step
-        # The estimator FMU alone, stepped as FMPy steps it: start values in initialisation, then
-        # the inputs of each step set before it.
-        md = read_model_description(str(DIST / "fmi2" / "TremorImuEstimator.fmu"))
-        vr = {v.name: v.valueReference for v in md.modelVariables}
-        unzip = fmpy.extract(str(DIST / "fmi2" / "TremorImuEstimator.fmu"))
-        fmu = f2.FMU2Slave(
-            guid=md.guid, unzipDirectory=unzip, modelIdentifier=md.coSimulation.modelIdentifier, instanceName="alone"
-        )
-        fmu.instantiate()
-        fmu.setupExperiment(startTime=0.0)
-        params = ssd_parameters(2)
-        fmu.setReal([vr[n] for n in params], list(params.values()))
-        fmu.enterInitializationMode()
-        fmu.exitInitializationMode()
+        # The estimator FMU alone, stepped as FMPy steps it: zeros in the step from t = 0, then
+        # TremorImu's readings one step late.
         names = estimate_names(2)
-        alone = {n: [np.nan] for n in names}
-        for k in range(STEPS):
-            given = [0.0] * 6 if k == 0 else [rows[("imu", n)][k] for n in READINGS]
-            fmu.setReal([vr[n] for n in READINGS], given)
-            fmu.doStep(currentCommunicationPoint=k * H, communicationStepSize=H)
-            for n, x in zip(names, fmu.getReal([vr[n] for n in names])):
-                alone[n].append(x)
-        fmu.terminate()
-        fmu.freeInstance()
+        alone = fmpy_stepped(
+            "TremorImuEstimator",
+            ssd_parameters(2),
+            READINGS,
+            lambda k: [0.0] * 6 if k == 0 else [rows[("imu", n)][k] for n in READINGS],
+            names,
+            STEPS,
+        )
         for n in names:
             assert same_bits(rows[("estimator", n)][1:], alone[n][1:]), n
         check_tremor_band(rows, 2, limit)

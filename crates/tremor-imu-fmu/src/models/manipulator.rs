@@ -2,8 +2,8 @@
 //! stage per axis of {B} with a hard stop at the stroke): a displacement command in {B} in,
 //! the instrument tip displaced by the actuator out, i.e. what the surgeon's tip does.
 
-use super::shared;
-use super::{Model, ModelInfo, set_vec3, vec3};
+use super::shared::{self, AttitudeHold};
+use super::{Model, ModelInfo, Notice, set_vec3, vec3};
 use crate::variables::{Causality::*, Scalar, TableBuilder, Variable};
 use serde::{Deserialize, Serialize};
 use tremor_imu::DEFAULT_SAMPLE_PERIOD_S;
@@ -101,7 +101,7 @@ fn build() -> (Vec<Variable>, Box<dyn Model>) {
         "instrument.attitude_wb",
         Input,
         [1.0, 0.0, 0.0, 0.0],
-        &format!("True attitude q_WB of the instrument (MotionSource's body.attitude_wb), to carry the actuator's displacement from {{B}} into {{W}}; normalised by the FMU; zero is an error{ZOH}"),
+        &format!("True attitude q_WB of the instrument (MotionSource's body.attitude_wb), to carry the actuator's displacement from {{B}} into {{W}}; normalised by the FMU; the zero quaternion holds the last valid attitude through a step (Warning; an error at initialisation){ZOH}"),
     );
     let tip_out = b.vec3(
         "tip_displacement_w",
@@ -149,18 +149,28 @@ fn build() -> (Vec<Variable>, Box<dyn Model>) {
         displacement_w,
         saturated,
     };
-    (b.finish(), Box::new(ManipulatorModel { vrs, run: None }))
+    (
+        b.finish(),
+        Box::new(ManipulatorModel {
+            vrs,
+            run: None,
+            notes: Vec::new(),
+        }),
+    )
 }
 
 struct Running {
     actuator: Actuator,
     /// Samples taken (sample 0 is the initial state).
     samples: u64,
+    /// The attitude input, held through a zero quaternion.
+    hold: AttitudeHold,
 }
 
 pub struct ManipulatorModel {
     vrs: Vrs,
     run: Option<Running>,
+    notes: Vec<Notice>,
 }
 
 #[derive(Serialize, Deserialize)]
@@ -168,7 +178,11 @@ struct Saved {
     config: ManipulatorConfig,
     state: ManipulatorState,
     samples: u64,
+    hold: AttitudeHold,
 }
+
+/// The attitude input, as named in messages.
+const ATTITUDE: &str = "input instrument.attitude_wb";
 
 impl ManipulatorModel {
     fn config(&self, v: &[Scalar]) -> ManipulatorConfig {
@@ -184,15 +198,24 @@ impl ManipulatorModel {
 impl Model for ManipulatorModel {
     fn initialize(&mut self, v: &[Scalar]) -> Result<(), String> {
         let actuator = Actuator::new(self.config(v)).map_err(|e| format!("invalid parameters (actuator.*): {e}"))?;
-        self.run = Some(Running { actuator, samples: 0 });
+        let hold = AttitudeHold::first(shared::read_quat(v, &self.vrs.attitude), ATTITUDE)?;
+        self.run = Some(Running {
+            actuator,
+            samples: 0,
+            hold,
+        });
         Ok(())
     }
 
     fn step(&mut self, v: &mut [Scalar], n: u64) -> Result<(), String> {
-        let q = shared::unit_quaternion(shared::read_quat(v, &self.vrs.attitude), "input instrument.attitude_wb")?;
-        let Some(run) = self.run.as_mut().filter(|_| n > 0) else {
-            return Ok(());
+        let raw = shared::read_quat(v, &self.vrs.attitude);
+        let Some(run) = self.run.as_mut() else {
+            return shared::unit_quaternion(raw, ATTITUDE).map(|_| ());
         };
+        if n == 0 {
+            return run.hold.peek(raw, ATTITUDE).map(|_| ());
+        }
+        let q = run.hold.step(raw, ATTITUDE, &mut self.notes)?;
         let command = vec3(v, &self.vrs.command);
         for _ in 0..n {
             // Sample k >= 1 is the actuator after the command held over [t_(k-1), t_k].
@@ -222,6 +245,7 @@ impl Model for ManipulatorModel {
             config: *run.actuator.config(),
             state: *run.actuator.state(),
             samples: run.samples,
+            hold: run.hold,
         })
     }
 
@@ -236,11 +260,21 @@ impl Model for ManipulatorModel {
         self.run = Some(Running {
             actuator,
             samples: saved.samples,
+            hold: saved.hold,
         });
         Ok(())
     }
 
     fn reset(&mut self) {
         self.run = None;
+        self.notes.clear();
+    }
+
+    fn has_notices(&self) -> bool {
+        !self.notes.is_empty()
+    }
+
+    fn take_notices(&mut self) -> Vec<Notice> {
+        std::mem::take(&mut self.notes)
     }
 }

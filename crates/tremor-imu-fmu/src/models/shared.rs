@@ -1,9 +1,10 @@
 //! Parameters and outputs common to both models: sample period, geometry, estimator
 //! configuration and the estimate outputs.
 
-use super::{set_vec3, vec3};
+use super::{Notice, set_vec3, vec3};
 use crate::variables::{Causality::*, EnumType, Scalar, TableBuilder};
 use nalgebra::{Quaternion, UnitQuaternion};
+use serde::{Deserialize, Serialize};
 use tremor_imu::estimator::{BandPassConfig, Estimate, EstimatorConfig, InitialConditions, OmegaVariant};
 use tremor_imu::{DEFAULT_SAMPLE_PERIOD_S, Geometry};
 
@@ -166,6 +167,78 @@ pub fn unit_quaternion(q: [f64; 4], what: &str) -> Result<UnitQuaternion<f64>, S
         ));
     }
     Ok(UnitQuaternion::from_quaternion(raw))
+}
+
+/// At most this many zero-attitude messages per instance (then one saying so).
+pub const MAX_HOLD_NOTICES: u32 = 20;
+
+/// Whether `q` is exactly the zero quaternion: what a master writes into a connected input it
+/// has not propagated yet (FMPy's SSP master starts every connection at 0.0), not a value any
+/// attitude source produces.
+pub fn is_zero_quaternion(q: [f64; 4]) -> bool {
+    q.iter().all(|x| *x == 0.0)
+}
+
+/// A true-attitude input (TremorImu's `body.attitude_wb`, Manipulator's
+/// `instrument.attitude_wb`) held through a step whose input is the zero quaternion: the last
+/// valid attitude is used, with a Warning. At initialisation, and for every other invalid
+/// quaternion (non-finite, or |q| <= 1e-9 but not zero), the input stays an error. Plain data,
+/// part of the FMU state.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct AttitudeHold {
+    /// The last valid attitude input.
+    pub last: UnitQuaternion<f64>,
+    /// Zero-quaternion steps so far (saturating), for the notice limit.
+    pub held_steps: u32,
+}
+
+impl AttitudeHold {
+    /// At initialisation, from the input as set so far (`what` names it): there is nothing to
+    /// hold yet, so a zero quaternion is an error.
+    pub fn first(q: [f64; 4], what: &str) -> Result<Self, String> {
+        Ok(AttitudeHold {
+            last: unit_quaternion(q, what)?,
+            held_steps: 0,
+        })
+    }
+
+    /// The attitude a step takes from the input `q`, without changing anything (checks before
+    /// a step).
+    pub fn peek(&self, q: [f64; 4], what: &str) -> Result<UnitQuaternion<f64>, String> {
+        match is_zero_quaternion(q) {
+            true => Ok(self.last),
+            false => unit_quaternion(q, what),
+        }
+    }
+
+    /// The attitude of a step from the input `q`: `q` itself (then remembered), or the last
+    /// valid one when `q` is the zero quaternion, with a Warning notice in `notes` (the first
+    /// [`MAX_HOLD_NOTICES`] such steps).
+    pub fn step(&mut self, q: [f64; 4], what: &str, notes: &mut Vec<Notice>) -> Result<UnitQuaternion<f64>, String> {
+        let attitude = self.peek(q, what)?;
+        if !is_zero_quaternion(q) {
+            self.last = attitude;
+            return Ok(attitude);
+        }
+        self.held_steps = self.held_steps.saturating_add(1);
+        if self.held_steps <= MAX_HOLD_NOTICES {
+            let h = self.last.quaternion();
+            let more = if self.held_steps == MAX_HOLD_NOTICES {
+                "; further such steps are not logged"
+            } else {
+                ""
+            };
+            notes.push(Notice {
+                warning: true,
+                text: format!(
+                    "{what} is the zero quaternion (a connection not yet propagated?): holding the last \
+                     valid attitude [{}, {}, {}, {}] for this step{more}",
+                    h.w, h.i, h.j, h.k
+                ),
+            });
+        }
+        Ok(attitude)
+    }
 }
 
 pub fn read_quat(v: &[Scalar], vr: &[usize; 4]) -> [f64; 4] {

@@ -1,10 +1,10 @@
 //! `TremorImu`: true rigid-body kinematics in, six noisy accelerometer readings and the
 //! estimates out (sensor model of `tremor_imu::sensor` followed by the 6A estimator).
 
-use super::shared::{self, EstimateVrs, EstimatorVrs};
+use super::shared::{self, AttitudeHold, EstimateVrs, EstimatorVrs};
 use super::{Model, ModelInfo, Notice, vec3};
 use crate::variables::{Causality::*, Scalar, TableBuilder, Variable};
-use nalgebra::{UnitQuaternion, Vector3};
+use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 use tremor_imu::estimator::{AllAccelerometerEstimator, EstimatorConfig, EstimatorState};
 use tremor_imu::kinematics::{BodyState, specific_forces};
@@ -316,6 +316,9 @@ struct Vrs {
 
 const ZOH: &str = "; held constant (zero-order hold) over each communication step";
 
+/// The attitude input, as named in messages.
+const ATTITUDE: &str = "input body.attitude_wb";
+
 fn build() -> (Vec<Variable>, Box<dyn Model>) {
     let mut b = TableBuilder::new();
     let z = [0.0; 3];
@@ -388,10 +391,8 @@ struct Running {
     sensor: AccelerometerArray,
     estimator: AllAccelerometerEstimator,
     config: EstimatorConfig,
-    /// The last valid attitude input: held through a step whose input is the zero quaternion.
-    attitude_wb: UnitQuaternion<f64>,
-    /// Zero-quaternion steps so far (saturating), for the notice limit.
-    held_steps: u32,
+    /// The attitude input, held through a zero quaternion.
+    hold: AttitudeHold,
 }
 
 pub struct TremorImu {
@@ -400,26 +401,13 @@ pub struct TremorImu {
     notes: Vec<Notice>,
 }
 
-/// At most this many zero-attitude messages per instance (then one saying so).
-const MAX_HOLD_NOTICES: u32 = 20;
-
 /// The serialised internal state.
 #[derive(Serialize, Deserialize)]
 struct Saved {
     config: EstimatorConfig,
     sensor: AccelArrayState,
     estimator: EstimatorState,
-    attitude_wb: UnitQuaternion<f64>,
-    held_steps: u32,
-}
-
-/// Whether `q` is exactly the zero quaternion: what a master writes into a connected input it
-/// has not propagated yet (FMPy's SSP master starts every connection at 0.0), not a value any
-/// attitude source produces. In a step it is held (the last valid attitude, with a Warning);
-/// at initialisation, and for every other invalid quaternion (non-finite, or |q| <= 1e-9 but
-/// not zero), it stays an Error.
-fn is_zero_quaternion(q: [f64; 4]) -> bool {
-    q.iter().all(|x| *x == 0.0)
+    hold: AttitudeHold,
 }
 
 impl TremorImu {
@@ -427,8 +415,8 @@ impl TremorImu {
         let i = &self.vrs.input;
         let q = shared::read_quat(v, &i.attitude);
         let attitude = match self.run.as_ref() {
-            Some(run) if is_zero_quaternion(q) => run.attitude_wb,
-            _ => shared::unit_quaternion(q, "input body.attitude_wb")?,
+            Some(run) => run.hold.peek(q, ATTITUDE)?,
+            None => shared::unit_quaternion(q, ATTITUDE)?,
         };
         Ok(BodyState {
             position_w_m: Vector3::zeros(),
@@ -459,20 +447,18 @@ impl TremorImu {
         let sensor = AccelerometerArray::new(params, config.sample_period_s, seed)
             .map_err(|e| format!("invalid parameters sensor.*: {e}"))?;
         let estimator = AllAccelerometerEstimator::new(config).map_err(|e| format!("invalid parameters: {e}"))?;
-        // The attitude input as set so far: the first one held. At initialisation there is no
-        // earlier attitude to hold, so a zero quaternion is an error here; a restored state
-        // brings its own (set by the caller).
-        let attitude_wb = match restoring {
-            true => UnitQuaternion::identity(),
-            false => shared::unit_quaternion(shared::read_quat(v, &self.vrs.input.attitude), "input body.attitude_wb")?,
+        // The attitude input as set so far: the first one held (a restored state brings its own,
+        // set by the caller).
+        let hold = match restoring {
+            true => AttitudeHold::first([1.0, 0.0, 0.0, 0.0], ATTITUDE)?,
+            false => AttitudeHold::first(shared::read_quat(v, &self.vrs.input.attitude), ATTITUDE)?,
         };
         Ok(Running {
             geometry: config.geometry,
             sensor,
             estimator,
             config,
-            attitude_wb,
-            held_steps: 0,
+            hold,
         })
     }
 }
@@ -485,34 +471,11 @@ impl Model for TremorImu {
 
     fn step(&mut self, v: &mut [Scalar], n: u64) -> Result<(), String> {
         let body = self.body(v)?;
-        let held = is_zero_quaternion(shared::read_quat(v, &self.vrs.input.attitude));
+        let q = shared::read_quat(v, &self.vrs.input.attitude);
         let Some(run) = self.run.as_mut().filter(|_| n > 0) else {
             return Ok(());
         };
-        if held {
-            run.held_steps = run.held_steps.saturating_add(1);
-            if run.held_steps <= MAX_HOLD_NOTICES {
-                let q = run.attitude_wb.quaternion();
-                self.notes.push(Notice {
-                    warning: true,
-                    text: format!(
-                        "input body.attitude_wb is the zero quaternion (a connection not yet \
-                         propagated?): holding the last valid attitude [{}, {}, {}, {}] for this step{}",
-                        q.w,
-                        q.i,
-                        q.j,
-                        q.k,
-                        if run.held_steps == MAX_HOLD_NOTICES {
-                            "; further such steps are not logged"
-                        } else {
-                            ""
-                        }
-                    ),
-                });
-            }
-        } else {
-            run.attitude_wb = body.attitude_wb;
-        }
+        run.hold.step(q, ATTITUDE, &mut self.notes)?;
         let f = specific_forces(&run.geometry, &body);
         let mut r = Default::default();
         for _ in 0..n {
@@ -532,8 +495,7 @@ impl Model for TremorImu {
             config: run.config,
             sensor: run.sensor.state(),
             estimator: run.estimator.state(),
-            attitude_wb: run.attitude_wb,
-            held_steps: run.held_steps,
+            hold: run.hold,
         })
     }
 
@@ -548,8 +510,7 @@ impl Model for TremorImu {
             .set_state(&saved.sensor)
             .map_err(|e| format!("model state: {e}"))?;
         run.estimator.set_state(&saved.estimator);
-        run.attitude_wb = saved.attitude_wb;
-        run.held_steps = saved.held_steps;
+        run.hold = saved.hold;
         self.run = Some(run);
         Ok(())
     }
