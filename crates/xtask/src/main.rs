@@ -106,7 +106,10 @@ pub fn root() -> PathBuf {
 pub fn run(cmd: &mut Command) -> Result<()> {
     cmd.current_dir(root());
     eprintln!("xtask: running {cmd:?}");
+    let start = std::time::Instant::now();
     let status = cmd.status().map_err(|e| format!("cannot start {cmd:?}: {e}"))?;
+    // The elapsed time of every step, so that a CI log shows where the run's time goes.
+    eprintln!("xtask: {:.1} s for {cmd:?}", start.elapsed().as_secs_f64());
     if status.success() {
         Ok(())
     } else {
