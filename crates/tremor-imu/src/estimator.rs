@@ -497,8 +497,24 @@ pub struct EstimatorState {
 struct StepGeometry<T: Lane> {
     p_d: Matrix3<T>,
     p_d_inv: Matrix3<T>,
-    positions: [Vector3<T>; 3],
+    /// Per body axis `d`, the fusion-weighted position `m_d = w_d0 p_i + w_d1 p_j` of its two
+    /// sensors (eq. 14's weights), m.
+    fused_positions: [Vector3<T>; 3],
     pairs: [Vector3<T>; 3],
+}
+
+/// `(a x (b x p))_d` for `a = b`: `(w x (w x p))_d = w_d (w . p) - p_d |w|^2` (the vector
+/// triple product), given `|w|^2`.
+#[inline(always)]
+fn centripetal_component<T: Lane>(w: &Vector3<T>, w2: T, p: &Vector3<T>, d: usize) -> T {
+    w[d] * w.dot(p) - p[d] * w2
+}
+
+/// `(a x p)_d`.
+#[inline(always)]
+fn cross_component<T: Lane>(a: &Vector3<T>, p: &Vector3<T>, d: usize) -> T {
+    let (e, f) = ((d + 1) % 3, (d + 2) % 3);
+    a[e] * p[f] - a[f] * p[e]
 }
 
 /// The paper's all-accelerometer (6A) estimator, eqs. (2)-(16).
@@ -528,6 +544,8 @@ struct DriftRun<T: Lane> {
     /// `T / 2` and `T^2 / 12` of the attitude step.
     half_t: f64,
     t2_12: f64,
+    /// `1 / T`.
+    inv_t: f64,
     /// `T / tau_yaw`.
     yaw_leak: f64,
     /// `exp(-T / tau_out)`.
@@ -546,6 +564,7 @@ impl<T: Lane> DriftRun<T> {
             ki_t: Vector3::from_fn(|k, _| gains[k].1) * t,
             half_t: 0.5 * t,
             t2_12: t * t / 12.0,
+            inv_t: 1.0 / t,
             yaw_leak: t / c.yaw_rate_time_constant_s,
             lambda: (-t / c.output_leak_time_constant_s).exp(),
             filter: std::array::from_fn(|k| CorrectionFilter::new(c, gains[k].0, gains[k].1, t)),
@@ -560,7 +579,7 @@ impl<T: Lane> AllAccelerometerEstimator<T> {
     pub fn new_lanes(config: EstimatorConfig) -> Result<Self, EstimatorError> {
         config.validate()?;
         let v = config.channel_noise_variance_mps2_sq;
-        let weights = std::array::from_fn(|d| {
+        let weights: [[f64; 2]; 3] = std::array::from_fn(|d| {
             let (i, j) = AXIS_PAIRS[d];
             let vi = v[Channel::of(i, d).expect("pair sensor sees its axis").index()];
             let vj = v[Channel::of(j, d).expect("pair sensor sees its axis").index()];
@@ -578,7 +597,11 @@ impl<T: Lane> AllAccelerometerEstimator<T> {
             geo: StepGeometry {
                 p_d: g.p_d().map(T::splat),
                 p_d_inv: g.p_d_inv().map(T::splat),
-                positions: std::array::from_fn(|s| splat3(&g.position(s))),
+                fused_positions: std::array::from_fn(|d| {
+                    let (i, j) = AXIS_PAIRS[d];
+                    let [wi, wj] = weights[d];
+                    splat3(&(g.position(i) * wi + g.position(j) * wj))
+                }),
                 pairs: std::array::from_fn(|d| {
                     let (i, j) = AXIS_PAIRS[d];
                     splat3(&g.p_ij(i, j))
@@ -632,7 +655,8 @@ impl<T: Lane> AllAccelerometerEstimator<T> {
     /// Differential centripetal acceleration `(Omega x Omega x P_pair(d))_d` of eq. (2).
     #[inline]
     fn centripetal(&self, w: &Vector3<T>) -> Vector3<T> {
-        Vector3::from_fn(|d, _| w.cross(&w.cross(&self.geo.pairs[d]))[d])
+        let w2 = w.norm_squared();
+        Vector3::from_fn(|d, _| centripetal_component(w, w2, &self.geo.pairs[d], d))
     }
 
     /// Process one sample of the six readings (eq. 18 order, m/s^2; per lane). Allocates
@@ -698,20 +722,24 @@ impl<T: Lane> AllAccelerometerEstimator<T> {
         // Eq. (2): P_D alpha is the differential tangential acceleration.
         let alpha = p_d_inv * integrand;
         // Acceleration-level form of eq. (14): each sensor's reading less its rotation-induced
-        // acceleration (eq. 1b) estimates the specific force at the origin, axis by axis;
-        // the two estimates of each axis are weighted by their variances.
-        // Eq. (1b): the rotation-induced acceleration at each sensor, once per sensor.
-        let rot: [Vector3<T>; 3] = std::array::from_fn(|s| {
-            let p = &self.geo.positions[s];
-            alpha.cross(p) + omega.cross(&omega.cross(p))
-        });
+        // acceleration (eq. 1b) estimates the specific force at the origin, axis by axis, and
+        // the two estimates of each axis are weighted by their variances. Eq. (1b) is linear in
+        // the position, so the weighted mean of the two corrections is the correction at the
+        // weighted position `m_d` ([`StepGeometry::fused_positions`]): one evaluation per axis
+        // instead of one per sensor, the same value up to rounding.
+        // `f_ref` leaves out the angular-acceleration term (the tilt reference of the drift
+        // bounding, below).
+        let w2 = omega.norm_squared();
         let mut f_o = Vector3::zeros();
-        for (d, &(i, j)) in AXIS_PAIRS.iter().enumerate() {
+        let mut f_ref = Vector3::zeros();
+        for d in 0..3 {
+            let m = &self.geo.fused_positions[d];
             let mut acc = T::splat(0.0);
-            for (k, s) in [i, j].into_iter().enumerate() {
-                acc += T::splat(self.weights[d][k]) * (r[PAIR_CHANNELS[d][k]] - rot[s][d]);
+            for k in 0..2 {
+                acc += T::splat(self.weights[d][k]) * r[PAIR_CHANNELS[d][k]];
             }
-            f_o[d] = acc;
+            f_ref[d] = acc - centripetal_component(&omega, w2, m, d);
+            f_o[d] = f_ref[d] - cross_component(&alpha, m, d);
         }
         match self.drift.as_mut() {
             None => self.nav.advance(&Sample {
@@ -725,22 +753,7 @@ impl<T: Lane> AllAccelerometerEstimator<T> {
                 // rate error too; left in, the two add or cancel depending on the orientation
                 // (tilt RMS at rest 0.29 deg Z_B up, 0.16 deg upside down). Without it the
                 // reference is wrong by the true `alpha x p` of voluntary rotation instead.
-                let tangential: [Vector3<T>; 3] = std::array::from_fn(|s| alpha.cross(&self.geo.positions[s]));
-                let mut f_ref = f_o;
-                for (dd, &(i, j)) in AXIS_PAIRS.iter().enumerate() {
-                    for (k, s) in [i, j].into_iter().enumerate() {
-                        f_ref[dd] += T::splat(self.weights[dd][k]) * tangential[s][dd];
-                    }
-                }
-                let (omega_out, gravity) = Self::bound(
-                    d,
-                    &mut self.u_d,
-                    &self.geo,
-                    omega,
-                    &f_ref,
-                    first,
-                    self.config.sample_period_s,
-                );
+                let (omega_out, gravity) = Self::bound(d, &mut self.u_d, &self.geo, omega, &f_ref, first);
                 let published = d.state.loop_attitude_wb;
                 self.nav.advance_bounded(
                     &Sample {
@@ -768,7 +781,6 @@ impl<T: Lane> AllAccelerometerEstimator<T> {
         omega: Vector3<T>,
         f_o: &Vector3<T>,
         first: bool,
-        t_s: f64,
     ) -> (Vector3<T>, UnitQuaternion<T>) {
         let c = |v: f64| T::splat(v);
         let st = &mut d.state;
@@ -798,7 +810,6 @@ impl<T: Lane> AllAccelerometerEstimator<T> {
         let omega_c = omega + delta;
         let rate = omega_c + e.component_mul(&splat3(&d.kp));
         let prev = st.previous_loop_rate_b_radps;
-        let t = c(t_s);
         let phi = (prev + rate) * c(d.half_t) + prev.cross(&rate) * c(d.t2_12);
         let q = (st.loop_attitude_wb * rotation_quaternion(&phi)).into_inner();
         // One Newton step back to unit norm (the drift per sample is a few ulps).
@@ -806,7 +817,7 @@ impl<T: Lane> AllAccelerometerEstimator<T> {
         st.loop_attitude_wb = UnitQuaternion::new_unchecked(q);
         st.previous_loop_rate_b_radps = rate;
         let eps = Vector3::from_fn(|k, _| d.filter[k].run(&mut st.filter[k], e[k]));
-        let omega_out = rate + (eps - st.previous_correction_rad) / t;
+        let omega_out = rate + (eps - st.previous_correction_rad) * c(d.inv_t);
         st.previous_correction_rad = eps;
         (omega_out, st.loop_attitude_wb * rotation_quaternion(&eps))
     }
