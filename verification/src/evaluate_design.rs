@@ -219,11 +219,21 @@ fn bandwidth_design(cx: &mut Ctx, spec: &DesignSpec, d: &DesignPoint, cfg: &Esti
         .collect();
     let g: Vec<f64> = h.iter().map(|&x| db(x)).collect();
     let bp = BandPass::new(&cfg.band_pass, t);
-    let model = |f: f64| {
+    // The drift bounding's output attitude takes the fraction `X` of the tilt reference for
+    // tilt (`tremor_imu::drift`, item 2: error `X c + (1 - X) n`). A horizontal acceleration `a`
+    // along X_W at level attitude is the reference `c = a / g` about Y_B, and the gravity it
+    // then removes is `X a`, so the translation response is `(1 - X)` times the open-loop one.
+    let accepted = |f: f64| {
+        cfg.drift
+            .as_ref()
+            .map_or(Complex::new(0.0, 0.0), |c| c.output_filter_response(f))
+    };
+    let open_loop = |f: f64| {
         let x = std::f64::consts::PI * f * t;
         bp.response(f, t) * (x / x.tan()).powi(2) * part_pole(d, f)
     };
-    let (mut dg, mut dp, mut dg_all) = (Vec::new(), Vec::new(), Vec::new());
+    let model = |f: f64| open_loop(f) * (Complex::new(1.0, 0.0) - accepted(f));
+    let (mut dg, mut dp, mut dg_all, mut dg_open) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
     for (i, &f) in freqs.iter().enumerate() {
         cx.b.fig(
             &format!("design.bw.gain_db@{f:.3}Hz"),
@@ -243,17 +253,19 @@ fn bandwidth_design(cx: &mut Ctx, spec: &DesignSpec, d: &DesignPoint, cfg: &Esti
         if f >= TREMOR_BAND_HZ[0] {
             dg.push(eg);
             dp.push(ep);
+            dg_open.push((g[i] - db(open_loop(f))).abs());
         }
     }
     let (worst_g, worst_p) = (nan_max(dg), nan_max(dp));
     cx.b.check(
         "chk.design.bw.native_vs_model",
         id,
-        "Recommended design, from 8 Hz up: native gain/phase (times the part's pole) agree with band-pass x trapezoidal double integration x the part's pole within 0.05 dB / 0.5 deg",
+        "Recommended design, from 8 Hz up: native gain/phase (times the part's pole) agree with band-pass x trapezoidal double integration x the part's pole x (1 - X), X the drift bounding's output filter, within 0.05 dB / 0.5 deg",
         worst_g < 0.05 && worst_p < 0.5,
         format!(
-            "max |dgain| {worst_g:.2e} dB, max |dphase| {worst_p:.2e} deg from 8 Hz; max |dgain| over 1-100 Hz {:.2e} dB",
-            nan_max(dg_all)
+            "max |dgain| {worst_g:.2e} dB, max |dphase| {worst_p:.2e} deg from 8 Hz; max |dgain| over 1-100 Hz {:.2e} dB; without the factor (1 - X), max |dgain| {:.2e} dB from 8 Hz",
+            nan_max(dg_all),
+            nan_max(dg_open)
         ),
     );
     let (up, lo) = minus3db(&freqs, &g);
