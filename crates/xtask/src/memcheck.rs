@@ -14,8 +14,11 @@
 
 use crate::{Result, env, fmu, root, run};
 use std::fmt::Write as _;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::Command;
+
+/// Memcheck runs at a time: one per core of the 2-core machine the tests are sized for.
+const PARALLEL_RUNS: usize = 2;
 
 const SCRIPT: &str = r#"
 import sys, numpy as np, fmpy
@@ -158,65 +161,33 @@ pub fn check_memory() -> Result<()> {
 /// The memcheck runs on the FMUs of fmu/dist in their copy with debug information
 /// (`target/fmu-debug/`, the same code) with the venv's `py` (`cargo xtask test` calls this
 /// last; `TREMOR_SKIP_MEMCHECK=1` skips it there).
-pub fn check(py: &std::path::Path) -> Result<()> {
+pub fn check(py: &Path) -> Result<()> {
     ensure_valgrind()?;
     let dir = root().join("target").join("memcheck");
     std::fs::create_dir_all(&dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
     let script = dir.join("simulate.py");
     std::fs::write(&script, SCRIPT).map_err(|e| format!("cannot write {}: {e}", script.display()))?;
+    let jobs: Vec<(u32, &str)> = [2, 3]
+        .into_iter()
+        .flat_map(|fmi| tremor_imu_fmu::models::MODELS.iter().map(move |m| (fmi, m.identifier)))
+        .collect();
+    // Two runs at a time (one per core): each is one CPython under valgrind, single-threaded.
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(PARALLEL_RUNS)
+        .build()
+        .map_err(|e| format!("cannot start the memcheck threads: {e}"))?;
+    let results: Vec<Result<(String, Option<String>)>> = pool.install(|| {
+        use rayon::prelude::*;
+        jobs.par_iter()
+            .map(|&(fmi, model)| check_one(py, &dir, &script, fmi, model))
+            .collect()
+    });
     let mut summary = String::new();
     let mut failed = Vec::new();
-    for fmi in [2, 3] {
-        for model in tremor_imu_fmu::models::MODELS.iter().map(|m| m.identifier) {
-            // The FMUs of fmu/dist with debug information (fmu.rs), for stacks with lines.
-            let fmu: PathBuf = fmu::debug_dir().join(format!("fmi{fmi}/{model}.fmu"));
-            let xml = dir.join(format!("fmi{fmi}-{model}.xml"));
-            let started = std::time::Instant::now();
-            run(Command::new("valgrind")
-                .args([
-                    "--tool=memcheck",
-                    "--leak-check=full",
-                    "--show-leak-kinds=definite",
-                    "--errors-for-leak-kinds=definite",
-                    "--keep-debuginfo=yes",
-                    "--num-callers=40",
-                    "--xml=yes",
-                ])
-                .arg(format!("--xml-file={}", xml.display()))
-                .arg(py)
-                .arg(&script)
-                .arg(&fmu)
-                .env("PYTHONMALLOC", "malloc"))?;
-            let text = std::fs::read_to_string(&xml).map_err(|e| format!("cannot read {}: {e}", xml.display()))?;
-            let c = parse(&text, model);
-            let count = |k: &str| c.fmu.iter().filter(|x| x.starts_with(k)).count();
-            let line = format!(
-                "FMI {fmi} {model:<18}: in the FMU: {} invalid reads, {} invalid writes, {} uninitialised-value uses, \
-                 {} invalid frees, {} definitely lost blocks ({} bytes), {} other; all errors incl. CPython: {} ({:.0} s)",
-                count("InvalidRead"),
-                count("InvalidWrite"),
-                count("Uninit") + count("CondJump") + count("SyscallParam"),
-                count("InvalidFree") + count("MismatchedFree"),
-                count("Leak_DefinitelyLost"),
-                c.definite_fmu_bytes,
-                c.fmu.len()
-                    - count("InvalidRead")
-                    - count("InvalidWrite")
-                    - count("Uninit")
-                    - count("CondJump")
-                    - count("SyscallParam")
-                    - count("InvalidFree")
-                    - count("MismatchedFree")
-                    - count("Leak_DefinitelyLost"),
-                c.total,
-                started.elapsed().as_secs_f64()
-            );
-            eprintln!("xtask: memcheck {line}");
-            let _ = writeln!(summary, "{line}");
-            if !c.fmu.is_empty() {
-                failed.push(format!("FMI {fmi} {model}: {:?} (see {})", c.fmu, xml.display()));
-            }
-        }
+    for r in results {
+        let (line, fail) = r?;
+        let _ = writeln!(summary, "{line}");
+        failed.extend(fail);
     }
     let out = dir.join("summary.txt");
     std::fs::write(&out, &summary).map_err(|e| format!("cannot write {}: {e}", out.display()))?;
@@ -226,6 +197,57 @@ pub fn check(py: &std::path::Path) -> Result<()> {
     } else {
         Err(format!("memcheck found errors in the FMU code:\n{}", failed.join("\n")))
     }
+}
+
+/// One memcheck run: the FMU `model` of FMI version `fmi` simulated by FMPy under valgrind;
+/// returns the summary line and, when the FMU's own code has errors, what they are.
+fn check_one(py: &Path, dir: &Path, script: &Path, fmi: u32, model: &str) -> Result<(String, Option<String>)> {
+    // The FMUs of fmu/dist with debug information (fmu.rs), for stacks with lines.
+    let fmu: PathBuf = fmu::debug_dir().join(format!("fmi{fmi}/{model}.fmu"));
+    let xml = dir.join(format!("fmi{fmi}-{model}.xml"));
+    let started = std::time::Instant::now();
+    run(Command::new("valgrind")
+        .args([
+            "--tool=memcheck",
+            "--leak-check=full",
+            "--show-leak-kinds=definite",
+            "--errors-for-leak-kinds=definite",
+            "--keep-debuginfo=yes",
+            "--num-callers=40",
+            "--xml=yes",
+        ])
+        .arg(format!("--xml-file={}", xml.display()))
+        .arg(py)
+        .arg(script)
+        .arg(&fmu)
+        .env("PYTHONMALLOC", "malloc"))?;
+    let text = std::fs::read_to_string(&xml).map_err(|e| format!("cannot read {}: {e}", xml.display()))?;
+    let c = parse(&text, model);
+    let count = |k: &str| c.fmu.iter().filter(|x| x.starts_with(k)).count();
+    let line = format!(
+        "FMI {fmi} {model:<18}: in the FMU: {} invalid reads, {} invalid writes, {} uninitialised-value uses, \
+         {} invalid frees, {} definitely lost blocks ({} bytes), {} other; all errors incl. CPython: {} ({:.0} s)",
+        count("InvalidRead"),
+        count("InvalidWrite"),
+        count("Uninit") + count("CondJump") + count("SyscallParam"),
+        count("InvalidFree") + count("MismatchedFree"),
+        count("Leak_DefinitelyLost"),
+        c.definite_fmu_bytes,
+        c.fmu.len()
+            - count("InvalidRead")
+            - count("InvalidWrite")
+            - count("Uninit")
+            - count("CondJump")
+            - count("SyscallParam")
+            - count("InvalidFree")
+            - count("MismatchedFree")
+            - count("Leak_DefinitelyLost"),
+        c.total,
+        started.elapsed().as_secs_f64()
+    );
+    eprintln!("xtask: memcheck {line}");
+    let fail = (!c.fmu.is_empty()).then(|| format!("FMI {fmi} {model}: {:?} (see {})", c.fmu, xml.display()));
+    Ok((line, fail))
 }
 
 #[cfg(test)]
