@@ -581,8 +581,9 @@ impl Instance {
     /// FMI 3.0 section 2.2.3: after an error only Reset, SetFMUState, FreeInstance or Get help).
     fn after_samples(&mut self, t: f64) -> Result<Status, String> {
         let mut status = Status::Ok;
-        if self.model.has_notices() {
-            for n in self.model.take_notices() {
+        let notes = self.model.notices().filter(|n| !n.is_empty()).map(std::mem::take);
+        if let Some(notes) = notes {
+            for n in notes {
                 let s = if n.warning { Status::Warning } else { Status::Ok };
                 if n.warning {
                     status = Status::Warning;

@@ -270,11 +270,7 @@ impl Model for ManipulatorModel {
         self.notes.clear();
     }
 
-    fn has_notices(&self) -> bool {
-        !self.notes.is_empty()
-    }
-
-    fn take_notices(&mut self) -> Vec<Notice> {
-        std::mem::take(&mut self.notes)
+    fn notices(&mut self) -> Option<&mut Vec<Notice>> {
+        Some(&mut self.notes)
     }
 }

@@ -42,13 +42,10 @@ pub trait Model: Send {
         self.reset();
         r
     }
-    /// Whether the last `step` left messages for the log (no allocation when not).
-    fn has_notices(&self) -> bool {
-        false
-    }
-    /// The messages of the last `step`, oldest first.
-    fn take_notices(&mut self) -> Vec<Notice> {
-        Vec::new()
+    /// The messages of the last `step` for the log, oldest first, which the wrapper drains
+    /// after each step (`None`: the model writes none).
+    fn notices(&mut self) -> Option<&mut Vec<Notice>> {
+        None
     }
 }
 

@@ -4,7 +4,7 @@
 use super::shared::{self, AttitudeHold, EstimateVrs, EstimatorVrs};
 use super::{Model, ModelInfo, Notice, vec3};
 use crate::variables::{Causality::*, Scalar, TableBuilder, Variable};
-use nalgebra::Vector3;
+use nalgebra::{UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
 use tremor_imu::estimator::{AllAccelerometerEstimator, EstimatorConfig, EstimatorState};
 use tremor_imu::kinematics::{BodyState, specific_forces};
@@ -410,22 +410,27 @@ struct Saved {
     hold: AttitudeHold,
 }
 
+/// The body state of the inputs with the attitude `attitude_wb` (already checked).
+fn body_at(i: &InputVrs, v: &[Scalar], attitude_wb: UnitQuaternion<f64>) -> BodyState {
+    BodyState {
+        position_w_m: Vector3::zeros(),
+        velocity_w_mps: Vector3::zeros(),
+        acceleration_w_mps2: vec3(v, &i.acceleration),
+        attitude_wb,
+        angular_velocity_b_radps: vec3(v, &i.angular_velocity),
+        angular_acceleration_b_radps2: vec3(v, &i.angular_acceleration),
+    }
+}
+
 impl TremorImu {
+    /// The body state of the inputs, the attitude as a step would take it (checked, not held).
     fn body(&self, v: &[Scalar]) -> Result<BodyState, String> {
-        let i = &self.vrs.input;
-        let q = shared::read_quat(v, &i.attitude);
+        let q = shared::read_quat(v, &self.vrs.input.attitude);
         let attitude = match self.run.as_ref() {
             Some(run) => run.hold.peek(q, ATTITUDE)?,
             None => shared::unit_quaternion(q, ATTITUDE)?,
         };
-        Ok(BodyState {
-            position_w_m: Vector3::zeros(),
-            velocity_w_mps: Vector3::zeros(),
-            acceleration_w_mps2: vec3(v, &i.acceleration),
-            attitude_wb: attitude,
-            angular_velocity_b_radps: vec3(v, &i.angular_velocity),
-            angular_acceleration_b_radps2: vec3(v, &i.angular_acceleration),
-        })
+        Ok(body_at(&self.vrs.input, v, attitude))
     }
 
     fn build_running(&self, v: &[Scalar], config: Option<EstimatorConfig>) -> Result<Running, String> {
@@ -470,12 +475,15 @@ impl Model for TremorImu {
     }
 
     fn step(&mut self, v: &mut [Scalar], n: u64) -> Result<(), String> {
-        let body = self.body(v)?;
-        let q = shared::read_quat(v, &self.vrs.input.attitude);
-        let Some(run) = self.run.as_mut().filter(|_| n > 0) else {
-            return Ok(());
+        let run = match self.run.as_mut() {
+            Some(run) if n > 0 => run,
+            // A step of no internal samples changes nothing, but its inputs are still checked.
+            _ => return self.body(v).map(|_| ()),
         };
-        run.hold.step(q, ATTITUDE, &mut self.notes)?;
+        // The attitude is checked and normalised once, by the hold.
+        let q = shared::read_quat(v, &self.vrs.input.attitude);
+        let attitude = run.hold.step(q, ATTITUDE, &mut self.notes)?;
+        let body = body_at(&self.vrs.input, v, attitude);
         let f = specific_forces(&run.geometry, &body);
         let mut r = Default::default();
         for _ in 0..n {
@@ -520,12 +528,8 @@ impl Model for TremorImu {
         self.notes.clear();
     }
 
-    fn has_notices(&self) -> bool {
-        !self.notes.is_empty()
-    }
-
-    fn take_notices(&mut self) -> Vec<Notice> {
-        std::mem::take(&mut self.notes)
+    fn notices(&mut self) -> Option<&mut Vec<Notice>> {
+        Some(&mut self.notes)
     }
 }
 
