@@ -22,7 +22,9 @@ import fmpy
 from fmpy import read_model_description
 from fmpy.ssp.ssd import read_ssd
 
-from test_system import DIST, H, READINGS, fmpy_stepped, same_bits, ssd_bound
+import masters
+from masters import DIST, H, same_bits
+from test_system import READINGS, fmpy_stepped, ssd_bound
 
 STEPS = 12000  # 12 s: the canceller converges within a few seconds (tau 0.5 s)
 FROM = 4000  # figures over 4-12 s
@@ -40,16 +42,11 @@ DIRECT_DB = 5.0
 
 
 def ssp_path(fmi):
-    p = DIST / "ssp" / f"TremorCancel_fmi{fmi}.ssp"
-    if not p.exists():
-        pytest.fail(f"{p} is missing: run `cargo xtask fmu` first")
-    return p
+    return masters.ssp_path("TremorCancel", fmi)
 
 
 def parameters(fmi):
-    ssd = read_ssd(str(ssp_path(fmi)))
-    est = next(e for e in ssd.system.elements if e.name == "estimator")
-    return {p.name: float(p.value) for b in est.parameterBindings for s in b.parameterValues for p in s.parameters}
+    return masters.element_parameters(ssp_path(fmi), "estimator")
 
 
 def recorded():
@@ -62,69 +59,17 @@ def recorded():
 
 
 def run_ecos(fmi):
-    from ecospy import EcosSimulation
-
-    rows = {(e, n): [] for e, ns in recorded().items() for n in ns}
-    sim = EcosSimulation(step_size=H, ssp_path=str(ssp_path(fmi)))
-    try:
-        sim.init(parameter_set=SET)
-
-        def record():
-            for (e, n), col in rows.items():
-                col.append(sim.get_real(f"{e}::{n}"))
-
-        record()
-        for _ in range(STEPS):
-            sim.step()
-            record()
-        sim.terminate()
-    finally:
-        sim.free()
-    return {k: np.array(v) for k, v in rows.items()}
+    return masters.ecos(ssp_path(fmi), recorded(), STEPS, SET)
 
 
 def run_libcosim():
-    from libcosimpy.CosimEnums import CosimVariableType
-    from libcosimpy.CosimExecution import CosimExecution
-    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
-    from libcosimpy.CosimObserver import CosimObserver
-
-    log_output_level(CosimLogLevel.WARNING)
-    ex = CosimExecution.from_ssp_file(str(ssp_path(2)), step_size=round(H * 1e9))
-    obs = CosimObserver.create_time_series(buffer_size=STEPS + 10)
-    ex.add_observer(obs)
-    index = {s.name.decode(): s.index for s in ex.slave_infos()}
-    vr = {e: {v.name.decode(): v.reference for v in ex.slave_variables(index[e])} for e in recorded()}
-    for e, ns in recorded().items():
-        for n in ns:
-            obs.start_time_series(index[e], vr[e][n], CosimVariableType.REAL)
-    assert ex.step(STEPS)
-    rows = {}
-    for e, ns in recorded().items():
-        for n in ns:
-            # libcosimpy 0.0.6 returns one sample fewer than asked when reading from step 0.
-            _, s0, v0 = obs.time_series_real_samples(index[e], vr[e][n], 0, 2)
-            _, steps, values = obs.time_series_real_samples(index[e], vr[e][n], 1, STEPS)
-            assert list(s0) + list(steps) == list(range(STEPS + 1)), (e, n, len(steps))
-            rows[(e, n)] = np.array(list(v0) + list(values))
+    rows, _ = masters.libcosim(ssp_path(2), recorded(), STEPS)
     return rows
 
 
 def alone(fmi, model, inputs, outputs, start_values=None):
-    """`model` run alone in FMPy on the columns `inputs` (rows 0..STEPS): sample 0 with row 0,
-    the step from t_k with row k (FMPy's zero-order hold)."""
-    names = ["time"] + list(inputs)
-    table = np.column_stack([np.arange(STEPS + 1) * H] + [inputs[n] for n in inputs])
-    signals = np.array([tuple(r) for r in table], dtype=[(n, np.float64) for n in names])
-    return fmpy.simulate_fmu(
-        str(DIST / f"fmi{fmi}" / f"{model}.fmu"),
-        start_time=0.0,
-        stop_time=STEPS * H,
-        output_interval=H,
-        input=signals,
-        output=outputs,
-        start_values=start_values or {},
-    )
+    """`model` run alone in FMPy on the columns `inputs` (rows 0..STEPS), one step late."""
+    return masters.fmu_alone(fmi, model, inputs, outputs, STEPS, start_values)
 
 
 def band_rms(x):

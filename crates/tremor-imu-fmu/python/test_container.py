@@ -11,8 +11,6 @@ implemented in FMPy 0.3.32's container binary.
 import uuid
 from pathlib import Path
 
-import numpy as np
-import pytest
 import fmpy
 from fmpy import read_model_description
 from fmpy.container_fmu import Configuration
@@ -21,7 +19,8 @@ from fmpy.container_fmu.config import Component, Connection
 from fmpy.model_description import CoSimulation, DefaultExperiment, ModelDescription, ModelVariable, Unknown
 from fmpy.ssp.ssd import read_ssd
 
-from test_system import DIST, H, NOISE_FLOOR_RMS_M, READINGS, STEPS, TREMOR, check_tremor_band, same_bits, ssd_parameters, ssp_path
+from masters import DIST, H, same_bits
+from test_system import NOISE_FLOOR_RMS_M, READINGS, STEPS, TREMOR, check_tremor_band, ssd_parameters, ssp_path
 
 MODELS = {"motion": "MotionSource", "imu": "TremorImu", "estimator": "TremorImuEstimator"}
 

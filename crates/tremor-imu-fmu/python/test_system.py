@@ -29,9 +29,8 @@ from fmpy import read_model_description
 from fmpy.ssp.ssd import read_ssd
 from lxml import etree
 
-ROOT = Path(__file__).resolve().parents[3]
-DIST = ROOT / "fmu" / "dist"
-H = 1e-3
+import masters
+from masters import DIST, H, same_bits
 STEPS = 2000
 SEED_SET = "estimator_initial"  # name of the SSD's inline parameter set of the estimator
 CHANNELS = ["a1x", "a1z", "a2y", "a2z", "a3x", "a3y"]
@@ -48,10 +47,7 @@ SETTLED_FROM_S = 1.0
 
 
 def ssp_path(fmi):
-    p = DIST / "ssp" / f"TremorChain_fmi{fmi}.ssp"
-    if not p.exists():
-        pytest.fail(f"{p} is missing: run `cargo xtask fmu` first")
-    return p
+    return masters.ssp_path("TremorChain", fmi)
 
 
 def estimate_names(fmi):
@@ -61,9 +57,7 @@ def estimate_names(fmi):
 
 def ssd_parameters(fmi):
     """The estimator's parameters bound in the SSD: {name: value}."""
-    ssd = read_ssd(str(ssp_path(fmi)))
-    est = next(e for e in ssd.system.elements if e.name == "estimator")
-    return {p.name: float(p.value) for b in est.parameterBindings for s in b.parameterValues for p in s.parameters}
+    return masters.element_parameters(ssp_path(fmi), "estimator")
 
 
 def recorded(fmi):
@@ -80,95 +74,22 @@ def recorded(fmi):
 
 def run_ecos(fmi, noise=True):
     """Rows 0..STEPS (row 0 after initialisation), and the wall time per system step."""
-    from ecospy import EcosSimulation
-
-    want = recorded(fmi)
-    rows = {(e, n): [] for e, ns in want.items() for n in ns}
-    sim = EcosSimulation(step_size=H, ssp_path=str(ssp_path(fmi)))
-    try:
-        sim.set_bool("imu::sensor.noise_enabled", noise)
-        sim.init(parameter_set=SEED_SET)
-
-        def record():
-            for (e, n), col in rows.items():
-                col.append(sim.get_real(f"{e}::{n}"))
-
-        record()
-        for _ in range(STEPS):
-            sim.step()
-            record()
-        sim.terminate()
-    finally:
-        sim.free()
-    sim = EcosSimulation(step_size=H, ssp_path=str(ssp_path(fmi)))
-    try:
-        sim.init(parameter_set=SEED_SET)
-        t0 = time.perf_counter()
-        sim.step(STEPS)
-        per_step = (time.perf_counter() - t0) / STEPS
-        sim.terminate()
-    finally:
-        sim.free()
-    return {k: np.array(v) for k, v in rows.items()}, per_step
+    rows = masters.ecos(ssp_path(fmi), recorded(fmi), STEPS, SEED_SET, {"imu::sensor.noise_enabled": noise})
+    return rows, masters.ecos_seconds_per_step(ssp_path(fmi), STEPS, SEED_SET)
 
 
 def run_libcosim(noise=True):
-    from libcosimpy.CosimEnums import CosimVariableType
-    from libcosimpy.CosimExecution import CosimExecution
-    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
-    from libcosimpy.CosimObserver import CosimObserver
-
-    log_output_level(CosimLogLevel.WARNING)
-    want = recorded(2)
-    # libcosim takes the step size in nanoseconds.
-    ex = CosimExecution.from_ssp_file(str(ssp_path(2)), step_size=round(H * 1e9))
-    obs = CosimObserver.create_time_series(buffer_size=STEPS + 10)
-    ex.add_observer(obs)
-    index = {s.name.decode(): s.index for s in ex.slave_infos()}
-    vr = {e: {v.name.decode(): v.reference for v in ex.slave_variables(index[e])} for e in want}
-    imu_vr = {v.name.decode(): v.reference for v in ex.slave_variables(index["imu"])}
-    ex.boolean_initial_value(index["imu"], imu_vr["sensor.noise_enabled"], noise)
-    for e, ns in want.items():
-        for n in ns:
-            obs.start_time_series(index[e], vr[e][n], CosimVariableType.REAL)
-    t0 = time.perf_counter()
-    assert ex.step(STEPS)
-    per_step = (time.perf_counter() - t0) / STEPS
-    rows = {}
-    for e, ns in want.items():
-        for n in ns:
-            # libcosimpy 0.0.6 returns one sample fewer than asked when reading from step 0:
-            # read step 0 (asking for two), then the rest.
-            _, s0, v0 = obs.time_series_real_samples(index[e], vr[e][n], 0, 2)
-            _, steps, values = obs.time_series_real_samples(index[e], vr[e][n], 1, STEPS)
-            assert list(s0) + list(steps) == list(range(STEPS + 1)), (e, n, len(steps))
-            rows[(e, n)] = np.array(list(v0) + list(values))
-    return rows, per_step
+    return masters.libcosim(ssp_path(2), recorded(2), STEPS, {"imu::sensor.noise_enabled": noise})
 
 
 # --- the checks ----------------------------------------------------------------------------
 
 
-def same_bits(a, b):
-    return np.array_equal(np.asarray(a, np.float64).view(np.uint64), np.asarray(b, np.float64).view(np.uint64))
-
-
 def estimator_alone(fmi, readings):
     """TremorImuEstimator run alone in FMPy on `readings[k]` (k = 0..STEPS) with the SSD's
-    parameters: sample 0 uses row 0, the step from t_k row k (FMPy's zero-order hold), i.e. a
-    one-step delay. Returns the result rows 0..STEPS."""
-    names = ["time"] + READINGS
-    table = np.column_stack([np.arange(STEPS + 1) * H] + [readings[n] for n in READINGS])
-    signals = np.array([tuple(r) for r in table], dtype=[(n, np.float64) for n in names])
-    return fmpy.simulate_fmu(
-        str(DIST / f"fmi{fmi}" / "TremorImuEstimator.fmu"),
-        start_time=0.0,
-        stop_time=STEPS * H,
-        output_interval=H,
-        input=signals,
-        output=estimate_names(fmi),
-        start_values=ssd_parameters(fmi),
-    )
+    parameters, one step late (masters.fmu_alone). Returns the result rows 0..STEPS."""
+    inputs = {n: readings[n] for n in READINGS}
+    return masters.fmu_alone(fmi, "TremorImuEstimator", inputs, estimate_names(fmi), STEPS, ssd_parameters(fmi))
 
 
 def check_jacobi_chain(fmi, rows, copied_after_step):
