@@ -94,6 +94,21 @@ pub struct Series<'a> {
     pub y: &'a [f64],
 }
 
+/// The opening `<svg>` element of a `w` x `h` chart and its title centred at `x_title`.
+fn header(w: f64, h: f64, x_title: f64, title: &str) -> String {
+    let mut s = String::new();
+    let _ = write!(
+        s,
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" viewBox="0 0 {w} {h}" font-family="sans-serif" font-size="11">"#
+    );
+    let _ = write!(
+        s,
+        r#"<text x="{x_title}" y="18" text-anchor="middle" font-size="13">{}</text>"#,
+        esc(title)
+    );
+    s
+}
+
 /// A line chart; `bands` are shaded x ranges (e.g. the tremor band), `hlines` horizontal
 /// reference lines (value, label).
 pub fn line_chart(
@@ -111,17 +126,7 @@ pub fn line_chart(
     let ph = h - t - b;
     let px = |v: f64| l + xa.frac(v).clamp(-0.02, 1.02) * pw;
     let py = |v: f64| t + (1.0 - ya.frac(v).clamp(-0.02, 1.02)) * ph;
-    let mut s = String::new();
-    let _ = write!(
-        s,
-        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" viewBox="0 0 {w} {h}" font-family="sans-serif" font-size="11">"#
-    );
-    let _ = write!(
-        s,
-        r#"<text x="{}" y="18" text-anchor="middle" font-size="13">{}</text>"#,
-        l + pw / 2.0,
-        esc(title)
-    );
+    let mut s = header(w, h, l + pw / 2.0, title);
     for (lo, hi, label) in bands {
         let (x0, x1) = (px(*lo), px(*hi));
         let _ = write!(
@@ -231,17 +236,7 @@ pub fn bar_chart_log(
         true,
     );
     let py = |v: f64| t + (1.0 - ya.frac(v).clamp(0.0, 1.0)) * ph;
-    let mut s = String::new();
-    let _ = write!(
-        s,
-        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" viewBox="0 0 {w} {h}" font-family="sans-serif" font-size="11">"#
-    );
-    let _ = write!(
-        s,
-        r#"<text x="{}" y="18" text-anchor="middle" font-size="13">{}</text>"#,
-        l + pw / 2.0,
-        esc(title)
-    );
+    let mut s = header(w, h, l + pw / 2.0, title);
     for v in ya.ticks() {
         let y = py(v);
         let _ = write!(
@@ -346,17 +341,7 @@ pub fn tornado_chart(title: &str, xlabel: &str, bars: &[(String, f64, f64)]) -> 
         log: false,
     };
     let px = |v: f64| l + xa.frac(v.clamp(-m, m)) * pw;
-    let mut s = String::new();
-    let _ = write!(
-        s,
-        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" viewBox="0 0 {w} {h}" font-family="sans-serif" font-size="11">"#
-    );
-    let _ = write!(
-        s,
-        r#"<text x="{}" y="18" text-anchor="middle" font-size="13">{}</text>"#,
-        l + pw / 2.0,
-        esc(title)
-    );
+    let mut s = header(w, h, l + pw / 2.0, title);
     for v in xa.ticks() {
         let x = px(v);
         let _ = write!(

@@ -98,7 +98,7 @@ pub fn libclang_found() -> bool {
     lib && headers
 }
 
-/// Whether the host python can create a venv with pip (`import ensurepip`).
+/// Whether oneTBB's runtime, which ecos links, is in the system library directory.
 fn libtbb_found() -> bool {
     !shared_libs(Path::new("/usr/lib/x86_64-linux-gnu"), "libtbb.so.12").is_empty()
 }
@@ -114,6 +114,7 @@ fn chromium_found() -> bool {
     })
 }
 
+/// Whether the host python can create a venv with pip (`import ensurepip`).
 fn ensurepip_found() -> bool {
     let host = std::env::var("PYTHON").unwrap_or_else(|_| "python3".into());
     Command::new(host)
