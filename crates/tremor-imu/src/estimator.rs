@@ -1394,9 +1394,99 @@ mod tests {
                 .0
                 .contains("sample period")
         );
-        let mut cfg = EstimatorConfig::paper_default();
-        cfg.channel_noise_variance_mps2_sq[3] = f64::NAN;
-        assert!(AllAccelerometerEstimator::new(cfg).unwrap_err().0.contains("a2z"));
+        // Each bound of each field on its own (NaN, infinite, negative).
+        for bad in [f64::NAN, f64::INFINITY, -1e-12] {
+            let mut cfg = EstimatorConfig::paper_default();
+            cfg.channel_noise_variance_mps2_sq[3] = bad;
+            let e = AllAccelerometerEstimator::new(cfg).unwrap_err();
+            assert!(e.0.contains("a2z"), "{bad}: {e}");
+        }
+        let initial: [fn(&mut InitialConditions); 3] = [
+            |i| i.attitude_wb = UnitQuaternion::new_unchecked(Quaternion::new(f64::NAN, 0.0, 0.0, 0.0)),
+            |i| i.angular_velocity_b_radps.y = f64::INFINITY,
+            |i| i.velocity_w_mps.z = f64::NAN,
+        ];
+        for (k, spoil) in initial.iter().enumerate() {
+            let mut cfg = EstimatorConfig::drift_bounded_default();
+            spoil(&mut cfg.initial);
+            let e = AllAccelerometerEstimator::new(cfg).unwrap_err();
+            assert!(e.0.contains("initial conditions"), "{k}: {e}");
+        }
+        // The message a caller (the FMU) shows.
+        assert_eq!(
+            EstimatorError("sample period must be positive".into()).to_string(),
+            "estimator: sample period must be positive"
+        );
+    }
+
+    /// The product default is the drift-bounded estimator on the centripetal-compensated rate
+    /// (the README and the FMUs' default parameters say so).
+    #[test]
+    fn drift_bounded_default_uses_the_compensated_rate() {
+        let c = EstimatorConfig::drift_bounded_default();
+        assert_eq!(c.omega_variant, OmegaVariant::CentripetalCompensated);
+        assert_eq!(c.drift, Some(DriftCorrection::default()));
+        assert_eq!(
+            EstimatorConfig {
+                omega_variant: OmegaVariant::Paper,
+                drift: None,
+                ..c
+            },
+            EstimatorConfig::paper_default()
+        );
+    }
+
+    /// One step of eqs. (5)-(8) from exact rates varying linearly from `w0` to `w1` over T:
+    /// the attitude against the rotation integrated finely (RK4 of `q' = q (0, Omega) / 2`,
+    /// 2000 substeps), the angular displacement against the exact integral `(w0 + w1) T / 2`.
+    /// For a linear rate the second Magnus term is exactly the two-sample coning term
+    /// `(T^2 / 12) w0 x w1` (3.3e-8 rad here); what the step leaves out is the third, of order
+    /// `T^4 |w|^2 |alpha|` (8e-10 rad here, with its small numerical factor dropped; measured:
+    /// 3.3e-13 rad). Without the coning term, with its sign flipped or its coefficient wrong,
+    /// the step errs by the size of that term or more: 40 times the bound at least.
+    #[test]
+    fn one_attitude_step_is_third_order_with_the_coning_term() {
+        let t = 1e-3;
+        let (w0, w1) = (Vector3::new(2.0, 0.0, 0.0), Vector3::new(2.0, 0.2, 0.0));
+        let q0 = UnitQuaternion::from_euler_angles(0.3, -0.2, 1.0);
+        let init = InitialConditions {
+            attitude_wb: q0,
+            angular_velocity_b_radps: w0,
+            velocity_w_mps: Vector3::zeros(),
+        };
+        let mut nav = Navigator::<f64>::new(t, Geometry::paper_default().tip(), &BandPassConfig::default(), &init);
+        let alpha = (w1 - w0) / t;
+        for w in [w0, w1] {
+            nav.advance(&Sample {
+                omega_b: w,
+                alpha_b: alpha,
+                specific_force_b: Vector3::new(0.0, 0.0, crate::G0),
+            });
+        }
+        let rate = |tau: f64| w0 + alpha * tau;
+        let f = |tau: f64, q: &Quaternion<f64>| q * Quaternion::from_imag(rate(tau)) * 0.5;
+        let (m, mut q) = (2000, *q0.quaternion());
+        let h = t / m as f64;
+        for k in 0..m {
+            let tau = k as f64 * h;
+            let k1 = f(tau, &q);
+            let k2 = f(tau + h / 2.0, &(q + k1 * (h / 2.0)));
+            let k3 = f(tau + h / 2.0, &(q + k2 * (h / 2.0)));
+            let k4 = f(tau + h, &(q + k3 * h));
+            q += (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (h / 6.0);
+        }
+        let exact = UnitQuaternion::from_quaternion(q);
+        let e = &nav.state.estimate;
+        let err = e.attitude_wb.angle_to(&exact);
+        let coning = (w0.cross(&w1) * (t * t / 12.0)).norm();
+        eprintln!("attitude step error {err:.3e} rad, coning term {coning:.3e} rad");
+        let third = t.powi(4) * w0.norm_squared() * alpha.norm();
+        assert!(
+            err < third,
+            "attitude step error {err:.3e} > {third:.3e} (coning term {coning:.3e})"
+        );
+        let theta = (w0 + w1) * (t / 2.0);
+        assert!((e.angular_displacement_b_rad - theta).norm() <= 1e-15 * theta.norm());
     }
 
     #[test]
