@@ -21,6 +21,7 @@ mod memcheck;
 mod mutants;
 
 use clap::{Parser, Subcommand};
+use std::io::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
 
@@ -140,12 +141,44 @@ fn test() -> Result<()> {
         .args(["test", "--workspace", "--all-targets"])
         .env("TREMOR_PYTHON", &py))?;
     run(cargo().args(["test", "--workspace", "--doc"]))?;
-    if std::env::var_os("TREMOR_SKIP_MEMCHECK").is_none() {
-        memcheck::check(&py)?;
+    // The memcheck (two valgrind processes) and the pytest suites (one python) need nothing of
+    // each other: side by side they take about 50 s less of the 2-core budget. The pytest
+    // output is captured and printed when the memcheck is done, so that the run closes on a
+    // test runner's summary line.
+    let pytest = {
+        let py = py.clone();
+        std::thread::spawn(move || -> Vec<(String, Result<std::process::Output>)> {
+            env::PYTEST_SUITES
+                .iter()
+                .map(|suite| {
+                    let mut cmd = Command::new(&py);
+                    cmd.args(["-m", "pytest", "-q", suite]).current_dir(root());
+                    eprintln!("xtask: running {cmd:?} (output below when it ends)");
+                    let start = std::time::Instant::now();
+                    let out = cmd.output().map_err(|e| format!("cannot start {cmd:?}: {e}"));
+                    eprintln!("xtask: {:.1} s for {cmd:?}", start.elapsed().as_secs_f64());
+                    (format!("{cmd:?}"), out)
+                })
+                .collect()
+        })
+    };
+    let memcheck = match std::env::var_os("TREMOR_SKIP_MEMCHECK") {
+        None => memcheck::check(&py),
+        Some(_) => Ok(()),
+    };
+    let suites = pytest.join().map_err(|_| "the pytest thread panicked".to_string())?;
+    let mut failed = Vec::new();
+    for (what, out) in suites {
+        let out = out?;
+        std::io::stdout().write_all(&out.stdout).map_err(|e| e.to_string())?;
+        std::io::stderr().write_all(&out.stderr).map_err(|e| e.to_string())?;
+        if !out.status.success() {
+            failed.push(format!("{what} failed with {}", out.status));
+        }
     }
-    // The pytest suites last, so that the run closes on a test runner's summary line.
-    for suite in env::PYTEST_SUITES {
-        run(Command::new(&py).args(["-m", "pytest", "-q", suite]))?;
+    memcheck?;
+    match failed.is_empty() {
+        true => Ok(()),
+        false => Err(failed.join("; ")),
     }
-    Ok(())
 }
