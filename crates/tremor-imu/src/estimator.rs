@@ -1302,6 +1302,61 @@ mod tests {
         );
     }
 
+    /// The drift-bounded back half (`Navigator::advance_bounded`) on the tremor trajectory:
+    /// the angular displacement, origin velocity and origin displacement are the leaky
+    /// trapezoids of the published rate, origin acceleration and origin velocity,
+    /// `x_k = lambda x_(k-1) + (y_(k-1) + y_k) T / 2` from the second sample on (zero, or the
+    /// initial velocity, at the first).
+    #[test]
+    fn drift_bounded_outputs_follow_their_leaky_integrals() {
+        let w = tremor_like();
+        let geo = Geometry::paper_default();
+        let cfg = EstimatorConfig::drift_bounded_default();
+        let (t, tau) = (cfg.sample_period_s, cfg.drift.unwrap().output_leak_time_constant_s);
+        let lambda = (-t / tau).exp();
+        let mut est = AllAccelerometerEstimator::new(cfg).unwrap();
+        let close = |a: &Vector3<f64>, b: &Vector3<f64>, what: &str, k: usize| {
+            let scale = a.norm().max(b.norm()).max(1e-300);
+            assert!(
+                (a - b).norm() <= 1e-12 * scale,
+                "sample {k}, {what}: {a:?} against {b:?}"
+            );
+        };
+        let mut prev: Option<Estimate> = None;
+        for k in 0..2000 {
+            let e = *est.step(&ideal_readings(&geo, &w.state(k as f64 * t)));
+            let leak = |x: Vector3<f64>, y0: Vector3<f64>, y1: Vector3<f64>| x * lambda + (y0 + y1) * (0.5 * t);
+            match &prev {
+                None => {
+                    assert_eq!(e.angular_displacement_b_rad, Vector3::zeros());
+                    assert_eq!(e.origin_velocity_w_mps, cfg.initial.velocity_w_mps);
+                    assert_eq!(e.origin_displacement_w_m, Vector3::zeros());
+                }
+                Some(p) => {
+                    let theta = leak(
+                        p.angular_displacement_b_rad,
+                        p.angular_velocity_b_radps,
+                        e.angular_velocity_b_radps,
+                    );
+                    close(&e.angular_displacement_b_rad, &theta, "angular displacement", k);
+                    let v = leak(
+                        p.origin_velocity_w_mps,
+                        p.origin_acceleration_w_mps2,
+                        e.origin_acceleration_w_mps2,
+                    );
+                    close(&e.origin_velocity_w_mps, &v, "origin velocity", k);
+                    let x = leak(
+                        p.origin_displacement_w_m,
+                        p.origin_velocity_w_mps,
+                        e.origin_velocity_w_mps,
+                    );
+                    close(&e.origin_displacement_w_m, &x, "origin displacement", k);
+                }
+            }
+            prev = Some(e);
+        }
+    }
+
     #[test]
     fn drift_bounded_state_round_trip_is_bit_exact() {
         let w = tremor_like();
