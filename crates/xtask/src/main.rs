@@ -80,7 +80,7 @@ fn main() -> ExitCode {
         Task::Test => test(),
         Task::Bench => env::setup().and_then(|_| fmu::build_all()).and_then(|_| bench::bench()),
         Task::CheckMemory => memcheck::check_memory(),
-        Task::Design => design::run(),
+        Task::Design => design(),
         Task::Mutants { files, extra } => mutants::mutants(&files, &extra),
     };
     match result {
@@ -129,6 +129,16 @@ fn verify(args: &[String]) -> Result<()> {
         .args(["run", "--release", "-p", "verification", "--bin", "verify", "--"])
         .args(args)
         .env("TREMOR_PYTHON", &py))
+}
+
+/// The design study, in an optimised build: `cargo xtask` runs xtask unoptimised (the dev
+/// profile), in which the sweep and its Monte Carlo take about 100 times longer (18 s and 450 s
+/// against 0.6 s and 3.8 s), so a dev build hands the task to a release build of itself.
+fn design() -> Result<()> {
+    match cfg!(debug_assertions) {
+        true => run(cargo().args(["run", "--quiet", "--release", "--package", "xtask", "--", "design"])),
+        false => design::run(),
+    }
 }
 
 fn test() -> Result<()> {
