@@ -1306,12 +1306,21 @@ mod tests {
     /// the angular displacement, origin velocity and origin displacement are the leaky
     /// trapezoids of the published rate, origin acceleration and origin velocity,
     /// `x_k = lambda x_(k-1) + (y_(k-1) + y_k) T / 2` from the second sample on (zero, or the
-    /// initial velocity, at the first).
+    /// initial velocity, at the first). The tip (eqs. 15-16 in {W}, with the output attitude
+    /// `R`, which differs from the published one by the small correction eps): `v_tip - v_o =
+    /// R (Omega x l)` and `p_tip - p_o + R_0 l = R l` have the norms `|Omega x l|` and `|l|`
+    /// and point along the published attitude's `Omega x l` and `l`.
     #[test]
     fn drift_bounded_outputs_follow_their_leaky_integrals() {
         let w = tremor_like();
         let geo = Geometry::paper_default();
-        let cfg = EstimatorConfig::drift_bounded_default();
+        let s0 = w.state(0.0);
+        let mut cfg = EstimatorConfig::drift_bounded_default();
+        cfg.initial = InitialConditions {
+            attitude_wb: s0.attitude_wb,
+            angular_velocity_b_radps: s0.angular_velocity_b_radps,
+            velocity_w_mps: s0.velocity_w_mps,
+        };
         let (t, tau) = (cfg.sample_period_s, cfg.drift.unwrap().output_leak_time_constant_s);
         let lambda = (-t / tau).exp();
         let mut est = AllAccelerometerEstimator::new(cfg).unwrap();
@@ -1326,6 +1335,30 @@ mod tests {
         for k in 0..2000 {
             let e = *est.step(&ideal_readings(&geo, &w.state(k as f64 * t)));
             let leak = |x: Vector3<f64>, y0: Vector3<f64>, y1: Vector3<f64>| x * lambda + (y0 + y1) * (0.5 * t);
+            let (tip, lever0) = (geo.tip(), cfg.initial.attitude_wb * geo.tip());
+            let lever = e.tip_displacement_w_m - e.origin_displacement_w_m + lever0;
+            assert!(
+                (lever.norm() - tip.norm()).abs() <= 1e-12 * tip.norm(),
+                "sample {k}: |R l| {}",
+                lever.norm()
+            );
+            assert!(
+                lever.dot(&(e.attitude_wb * tip)) > 0.99 * tip.norm_squared(),
+                "sample {k}: lever {lever:?}"
+            );
+            let turn = e.angular_velocity_b_radps.cross(&tip);
+            let dv = e.tip_velocity_w_mps - e.origin_velocity_w_mps;
+            assert!(
+                (dv.norm() - turn.norm()).abs() <= 1e-12 * turn.norm().max(1e-300),
+                "sample {k}: |v_tip - v_o| {}",
+                dv.norm()
+            );
+            if turn.norm() > 1e-6 {
+                assert!(
+                    dv.dot(&(e.attitude_wb * turn)) > 0.99 * turn.norm_squared(),
+                    "sample {k}: v_tip - v_o {dv:?}"
+                );
+            }
             match &prev {
                 None => {
                     assert_eq!(e.angular_displacement_b_rad, Vector3::zeros());
