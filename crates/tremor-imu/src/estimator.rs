@@ -1314,13 +1314,7 @@ mod tests {
     fn drift_bounded_outputs_follow_their_leaky_integrals() {
         let w = tremor_like();
         let geo = Geometry::paper_default();
-        let s0 = w.state(0.0);
-        let mut cfg = EstimatorConfig::drift_bounded_default();
-        cfg.initial = InitialConditions {
-            attitude_wb: s0.attitude_wb,
-            angular_velocity_b_radps: s0.angular_velocity_b_radps,
-            velocity_w_mps: s0.velocity_w_mps,
-        };
+        let cfg = crate::analysis::known_state(&EstimatorConfig::drift_bounded_default(), &w.state(0.0));
         let (t, tau) = (cfg.sample_period_s, cfg.drift.unwrap().output_leak_time_constant_s);
         let lambda = (-t / tau).exp();
         let mut est = AllAccelerometerEstimator::new(cfg).unwrap();
