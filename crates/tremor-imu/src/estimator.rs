@@ -1464,6 +1464,45 @@ mod tests {
         let a = AllAccelerometerEstimator::new(cfg).unwrap();
         // Axis x: sensors 1 (var 1) and 3 (var 3) -> weights 3/4 and 1/4.
         assert_eq!(a.fusion_weights()[0], [0.75, 0.25]);
+        // A noise-free channel takes the whole weight; two of them share it.
+        // Channels a1x a1z a2y a2z a3x a3y: x pairs a1x with a3x, y a2y with a3y, z a1z with a2z.
+        cfg.channel_noise_variance_mps2_sq = [2.0, 1.0, 0.0, 0.0, 0.0, 0.0];
+        let a = AllAccelerometerEstimator::new(cfg).unwrap();
+        assert_eq!(a.fusion_weights(), &[[0.0, 1.0], [0.5, 0.5], [0.0, 1.0]]);
+    }
+
+    /// Eq. (14) with unequal weights on ideal readings of a rotating body: each axis's two
+    /// sensors read different accelerations, and the fused specific force at the origin is the
+    /// true one for any weights (a reading paired with the wrong sensor's rotation term would
+    /// not be). The compensated variant's first sample takes the known rate, so alpha is exact.
+    #[test]
+    fn unequal_fusion_weights_invert_ideal_readings_of_a_rotating_body() {
+        let geo = Geometry::paper_default();
+        let state = BodyState {
+            position_w_m: Vector3::zeros(),
+            velocity_w_mps: Vector3::zeros(),
+            acceleration_w_mps2: Vector3::new(0.3, -0.2, 0.1),
+            attitude_wb: UnitQuaternion::from_euler_angles(0.2, -0.4, 0.7),
+            angular_velocity_b_radps: Vector3::new(0.5, -0.3, 0.8),
+            angular_acceleration_b_radps2: Vector3::new(4.0, -6.0, 2.0),
+        };
+        let mut cfg = EstimatorConfig::paper_default();
+        cfg.omega_variant = OmegaVariant::CentripetalCompensated;
+        cfg.channel_noise_variance_mps2_sq = [1.0, 2.0, 3.0, 4.0, 5.0, 6.0];
+        let mut est = AllAccelerometerEstimator::new(crate::analysis::known_state(&cfg, &state)).unwrap();
+        assert_eq!(
+            est.config().channel_noise_variance_mps2_sq,
+            cfg.channel_noise_variance_mps2_sq
+        );
+        let f = est.step(&ideal_readings(&geo, &state)).origin_specific_force_b_mps2;
+        let truth = state.specific_force_b(&Vector3::zeros());
+        assert!((f - truth).norm() <= 1e-12 * truth.norm(), "{f:?} against {truth:?}");
+        assert_eq!(est.samples(), 1);
+        // The screening's repair adds to U_D of eq. (3), which the state carries.
+        let before = est.state().differential_velocity_mps;
+        let c = Vector3::new(1e-3, -2e-3, 3e-3);
+        est.correct_differential_velocity(&c);
+        assert_eq!(est.state().differential_velocity_mps, before + c);
     }
 
     #[test]
