@@ -134,3 +134,20 @@ def fmu_alone(fmi, model, inputs, outputs, steps, start_values=None):
         output=outputs,
         start_values=start_values or {},
     )
+
+
+def fmpy_ssp(ssp, want, steps, parameter_set):
+    """The FMI 2.0 system in FMPy's SSP master (`simulate_ssp`), which applies no SSD parameter
+    bindings itself (pass them as `parameter_set`). Returns the rows, row 0 (t = 0, which FMPy
+    does not record) NaN, and the wall time per system step. FMPy advances `time += step_size`,
+    whose rounding (2000 x 1e-3 sums to 1.99999999999989) can give one step more than
+    stop_time / step_size: the first `steps` are kept."""
+    from fmpy.ssp.simulation import simulate_ssp
+
+    t0 = time.perf_counter()
+    result = simulate_ssp(str(ssp), stop_time=steps * H, step_size=H, parameter_set=parameter_set)
+    per_step = (time.perf_counter() - t0) / steps
+    assert len(result) in (steps, steps + 1), len(result)
+    result = result[:steps]
+    rows = {(e, n): np.concatenate([[np.nan], result[f"{e}.{n}"]]) for e, ns in want.items() for n in ns}
+    return rows, per_step

@@ -184,12 +184,8 @@ def test_fmpy_ssp_master_runs_the_cancel_chain():
     the 12 s; each stage equals its FMU stepped alone as that master steps it (zeros in the step
     from t = 0, then its sources' outputs one step late), and the cancellation beats the band-pass
     output used directly."""
-    from fmpy.ssp.simulation import simulate_ssp
 
-    r = simulate_ssp(str(ssp_path(2)), stop_time=STEPS * H, step_size=H, parameter_set=ssd_bound(ssp_path(2)))
-    assert len(r) in (STEPS, STEPS + 1), len(r)  # `time += step_size` may give one step more
-    r = r[:STEPS]
-    rows = {(e, n): np.concatenate([[np.nan], r[f"{e}.{n}"]]) for e, ns in recorded().items() for n in ns}
+    rows, _ = masters.fmpy_ssp(ssp_path(2), recorded(), STEPS, ssd_bound(ssp_path(2)))
     est = fmpy_stepped(
         "TremorImuEstimator",
         parameters(2),

@@ -18,7 +18,6 @@ The chained estimator is checked bit for bit against the estimator FMU run alone
 against the motion FMU's band-passed truth (R-TREMOR's figure: RMS error < 1 um along X_W).
 """
 
-import time
 import zipfile
 from pathlib import Path
 
@@ -220,22 +219,11 @@ def run_fmpy(noise=True):
     by FMPy and is NaN here), the wall time per system step, and the readings each component
     was given in each step. FMPy does not apply the SSD's parameter bindings itself: they are
     passed as its `parameter_set` (names prefixed with the element name)."""
-    from fmpy.ssp.simulation import simulate_ssp
     from fmpy.ssp.ssd import Parameter, ParameterSet
 
     params = [Parameter(name=f"estimator.{n}", type="Real", value=v) for n, v in ssd_parameters(2).items()]
     params.append(Parameter(name="imu.sensor.noise_enabled", type="Boolean", value=1.0 if noise else 0.0))
-    t0 = time.perf_counter()
-    result = simulate_ssp(str(ssp_path(2)), stop_time=STEPS * H, step_size=H, parameter_set=ParameterSet(parameters=params))
-    per_step = (time.perf_counter() - t0) / STEPS
-    # One row after each step; FMPy advances `time += step_size`, whose rounding (2000 x 1e-3 sums
-    # to 1.99999999999989) gives one step more than stop_time / step_size: keep the first STEPS.
-    assert len(result) in (STEPS, STEPS + 1), len(result)
-    result = result[:STEPS]
-    rows = {}
-    for (e, n) in [(e, n) for e, ns in recorded(2).items() for n in ns]:
-        rows[(e, n)] = np.concatenate([[np.nan], result[f"{e}.{n}"]])
-    return rows, per_step
+    return masters.fmpy_ssp(ssp_path(2), recorded(2), STEPS, ParameterSet(parameters=params))
 
 
 def fmpy_stepped(model, params, inputs, given, outputs, steps):
