@@ -798,6 +798,18 @@ impl<T: Lane> AllAccelerometerEstimator<T> {
             two * (y * z + w * x),
             c(1.0) - two * (x * x + y * y),
         );
+        // Predicted to this sample: q_c is the previous sample's attitude, f_o this one's.
+        // Compared with q_c itself the loop would see the rotation of one sample, |Omega| T,
+        // as tilt error (9e-4 rad at 0.9 rad/s), which the integral turns into rate error
+        // (6e-3 rad/s after 20 samples of a noise-free 0.9 rad/s spin, measured) and the
+        // attitude then leads the truth by a sample. The prediction rotates `up` by the
+        // uncorrected step `phi = (Omega_prev + Omega) T / 2` to first order, `up - phi x up`.
+        // The second-order term, `phi x (phi x up) / 2`, changes the length of `up` (which
+        // `e` does not see) and its direction by `|phi|^2 / 4` at most, where `phi` has a
+        // vertical part: 6e-8 rad at 0.5 rad/s, on which the loop settles; the tilt noise is
+        // 2e-3 rad.
+        let phi = (st.previous_loop_rate_b_radps + omega) * c(d.half_t);
+        let up = up - phi.cross(&up);
         let f2 = f_o.norm_squared();
         // No reference in free fall (|f| below 1 % of g): no correction.
         let usable = f2.simd_gt(c(1e-4 * G0 * G0));
@@ -1634,5 +1646,253 @@ mod tests {
         let tol_tip = 2.0 * leading_errors(&w, 1e-3, 1.0, true)[2];
         eprintln!("conventional tip error {err:.3e} (tol {tol_tip:.3e})");
         assert!(err < tol_tip, "tip error {err} > {tol_tip}");
+    }
+
+    /// A constant body rate `omega_b` from `q0` at the origin, at rest otherwise: exact
+    /// readings of a body spinning about a fixed axis.
+    fn spin(q0: UnitQuaternion<f64>, omega_b: Vector3<f64>, t: f64) -> BodyState {
+        BodyState {
+            attitude_wb: q0 * UnitQuaternion::from_scaled_axis(omega_b * t),
+            angular_velocity_b_radps: omega_b,
+            ..BodyState::at_rest(q0)
+        }
+    }
+
+    /// The drift-bounded configuration started on the true state of `s0`.
+    fn drift_bounded_on(s0: &BodyState) -> EstimatorConfig {
+        crate::analysis::known_state(&EstimatorConfig::drift_bounded_default(), s0)
+    }
+
+    /// Below [`COMPENSATION_LIMIT_RADPS`] the drift-bounded rate is the compensated one, exact
+    /// on a noise-free spin; above it the printed integrand of eq. (3). A spin about X_B
+    /// (horizontal at the start, and so throughout) at 0.9 and 1.2 rad/s: after two samples
+    /// the estimator is cloned and the clone switched to the paper variant (same loop, same
+    /// state), and both run on. Above the limit the two are the same computation, bit for
+    /// bit; below it the clone takes the centripetal term for angular acceleration and
+    /// departs, while the compensated rate stays on the truth within the loop's response to
+    /// the prediction's residual across the vertical, `(|Omega| T)^3 / 3` (for a step `phi`
+    /// across `up`, the first-order prediction leaves `phi^2 up / 2` along `up`, which the
+    /// loop does not see, and `phi^3 / 3` across it), twice `Kp` times it.
+    #[test]
+    fn drift_bounded_rate_falls_back_to_the_printed_integrand_above_the_limit() {
+        let geo = Geometry::paper_default();
+        let q0 = UnitQuaternion::identity();
+        for rate in [0.9, 1.2] {
+            let w = Vector3::new(rate, 0.0, 0.0);
+            let cfg = drift_bounded_on(&spin(q0, w, 0.0));
+            let t = cfg.sample_period_s;
+            let reading = |k: usize| ideal_readings(&geo, &spin(q0, w, k as f64 * t));
+            let mut bounded = AllAccelerometerEstimator::new(cfg).unwrap();
+            bounded.step(&reading(0));
+            bounded.step(&reading(1));
+            let mut printed = bounded.clone();
+            printed.config.omega_variant = OmegaVariant::Paper;
+            let (mut err, mut gap): (f64, f64) = (0.0, 0.0);
+            let mut same = true;
+            for k in 2..=22 {
+                let (b, p) = (*bounded.step(&reading(k)), *printed.step(&reading(k)));
+                same &= b == p;
+                err = err.max((b.angular_velocity_b_radps - w).norm());
+                gap = gap.max((b.angular_velocity_b_radps - p.angular_velocity_b_radps).norm());
+            }
+            let kp = bounded.drift.as_ref().unwrap().kp.max();
+            let tol = 2.0 * kp * (rate * t).powi(3) / 3.0;
+            eprintln!("{rate} rad/s: rate error {err:.3e} (tol {tol:.3e}), off the printed variant by {gap:.3e}");
+            if rate < COMPENSATION_LIMIT_RADPS {
+                assert!(err < tol, "{rate} rad/s: compensated rate error {err} > {tol}");
+                assert!(gap > 1e-3, "{rate} rad/s: the printed variant within {gap} rad/s");
+            } else {
+                assert!(same, "{rate} rad/s: not the printed variant (off by {gap} rad/s)");
+            }
+        }
+    }
+
+    /// No correction from a specific force below 1 % of g (free fall: its direction is noise),
+    /// the full correction from one above (the loop error is the direction's, whatever the
+    /// magnitude): a start 3 deg off in tilt, the body at rest in attitude and accelerating
+    /// down, so that the specific force is `s` along +Z_W.
+    #[test]
+    fn drift_bounded_loop_ignores_a_reference_below_one_percent_of_g() {
+        let geo = Geometry::paper_default();
+        let truth = UnitQuaternion::from_euler_angles(0.2, -0.1, 0.3);
+        let start = truth * UnitQuaternion::from_euler_angles(3f64.to_radians(), 0.0, 0.0);
+        let up = |q: &UnitQuaternion<f64>| q.inverse_transform_vector(&Vector3::z());
+        for s in [0.05, 0.5] {
+            let mut cfg = EstimatorConfig::drift_bounded_default();
+            cfg.initial.attitude_wb = start;
+            let mut est = AllAccelerometerEstimator::new(cfg).unwrap();
+            let st = BodyState {
+                acceleration_w_mps2: Vector3::new(0.0, 0.0, s - G0),
+                ..BodyState::at_rest(truth)
+            };
+            let reading = ideal_readings(&geo, &st);
+            for _ in 0..2000 {
+                est.step(&reading);
+            }
+            let q = est.estimate().attitude_wb;
+            let (moved, err) = (q.angle_to(&start), up(&q).angle(&up(&truth)).to_degrees());
+            eprintln!("|f| = {s} m/s^2: moved {moved:.3e} rad, tilt error {err:.4} deg");
+            if s < 0.01 * G0 {
+                assert!(moved < 1e-12, "|f| = {s}: attitude moved {moved} rad");
+            } else {
+                assert!(err < 0.1, "|f| = {s}: tilt error after 2 s {err} deg");
+            }
+        }
+    }
+
+    /// The loop attitude integrates the loop rate (trapezoid and coning term of eqs. 5-8): on
+    /// a noise-free spin at 0.5 rad/s about X_B for 2 s (1 rad) the attitude stays on the
+    /// truth; the loop error is zero there (exact rate, no angular acceleration, so the tilt
+    /// reference is exact) but for the residual of the loop's prediction of the vertical
+    /// across it, `(|Omega| T)^3 / 3` = 4.2e-11 rad, on which the loop settles: bound twice
+    /// that. Without the prediction, 6.1e-4 rad (the loop takes `|Omega| T` for tilt error).
+    #[test]
+    fn drift_bounded_attitude_follows_a_noise_free_spin() {
+        let geo = Geometry::paper_default();
+        let q0 = UnitQuaternion::from_euler_angles(0.0, 0.0, 0.4);
+        let w = Vector3::new(0.5, 0.0, 0.0);
+        let cfg = drift_bounded_on(&spin(q0, w, 0.0));
+        let mut est = AllAccelerometerEstimator::new(cfg).unwrap();
+        let mut err: f64 = 0.0;
+        for k in 0..=2000 {
+            let st = spin(q0, w, k as f64 * cfg.sample_period_s);
+            err = err.max(
+                est.step(&ideal_readings(&geo, &st))
+                    .attitude_wb
+                    .angle_to(&st.attitude_wb),
+            );
+        }
+        let tol = 2.0 * (w.norm() * cfg.sample_period_s).powi(3) / 3.0;
+        eprintln!("attitude error on the spin {err:.3e} rad (tol {tol:.3e})");
+        assert!(err < tol, "attitude error {err} rad > {tol}");
+    }
+
+    /// The yaw-rate leak: an error of the rate about the vertical decays by `T / tau_yaw` per
+    /// sample, in the rate state and in the published rate of the same sample. At rest with
+    /// Z_B up and an initial yaw-rate error of 0.01 rad/s, the published yaw rate of sample
+    /// `n >= 1` is `0.01 (1 - T / tau_yaw)^n`. What else moves it is of second order: the
+    /// centripetal terms of the estimated rate, `|Omega|^2 |p|` = 5e-6 m/s^2.
+    #[test]
+    fn drift_bounded_yaw_rate_leaks_in_the_published_rate() {
+        let geo = Geometry::paper_default();
+        let mut cfg = EstimatorConfig::drift_bounded_default();
+        let w0 = 0.01;
+        cfg.initial.angular_velocity_b_radps = Vector3::new(0.0, 0.0, w0);
+        let leak = cfg.sample_period_s / cfg.drift.unwrap().yaw_rate_time_constant_s;
+        let mut est = AllAccelerometerEstimator::new(cfg).unwrap();
+        let reading = ideal_readings(&geo, &BodyState::at_rest(UnitQuaternion::identity()));
+        let mut worst: f64 = 0.0;
+        for n in 0..200 {
+            let wz = est.step(&reading).angular_velocity_b_radps.z;
+            let expected = w0 * (1.0 - leak).powi(n);
+            worst = worst.max((wz / expected - 1.0).abs());
+        }
+        eprintln!("yaw leak {leak:.1e} per sample; published yaw rate off the model by {worst:.2e} (relative)");
+        assert!(worst < 0.1 * leak, "yaw rate off its leak by {worst} (leak {leak})");
+    }
+
+    /// The drift-bounded back half on exact samples of a rotational tremor (0.01 rad at
+    /// 10 Hz about X_B, tip 150 mm along Z_B): the tremor output is the band-passed double
+    /// integral of the tip acceleration `a_o + R (alpha x l + Omega x (Omega x l))`, so it
+    /// matches the band-passed true tip displacement; the centripetal part (20 Hz and DC,
+    /// `|Omega|^2 l` up to 0.06 m/s^2) is about 1 um of it. T = 0.25 ms, so that the
+    /// discretisation's share (4.4e-8 m RMS, measured; 7.0e-7 m at 1 ms) is well below it.
+    #[test]
+    fn drift_bounded_back_half_carries_the_tip_centripetal_term() {
+        let w = Wobble {
+            q0: UnitQuaternion::from_euler_angles(0.3, -0.2, 0.5),
+            axis: Vector3::x(),
+            amp_rad: 1e-2,
+            f_hz: 10.0,
+            trans_m: Vector3::zeros(),
+            ft_hz: 9.0,
+        };
+        let geo = Geometry::paper_default();
+        let s0 = w.state(0.0);
+        let mut cfg = drift_bounded_on(&s0);
+        cfg.sample_period_s = 2.5e-4;
+        let t = cfg.sample_period_s;
+        let mut nav = Navigator::<f64>::new(t, geo.tip(), &cfg.band_pass, &cfg.initial);
+        let lambda = (-t / cfg.drift.unwrap().output_leak_time_constant_s).exp();
+        let bp = BandPass::new(&cfg.band_pass, t);
+        let mut bs = [BandPassState::default(); 3];
+        let tip0 = s0.point_position_w(&geo.tip());
+        let (mut sq, mut sq_truth, mut n) = (0.0, 0.0, 0.0);
+        for k in 0..20_000 {
+            let st = w.state(k as f64 * t);
+            nav.advance_bounded(
+                &Sample {
+                    omega_b: st.angular_velocity_b_radps,
+                    alpha_b: st.angular_acceleration_b_radps2,
+                    specific_force_b: st.specific_force_b(&Vector3::zeros()),
+                },
+                &st.attitude_wb,
+                &st.attitude_wb,
+                lambda,
+            );
+            let d = st.point_position_w(&geo.tip()) - tip0;
+            let truth = Vector3::from_fn(|i, _| bp.run(&mut bs[i], d[i]));
+            if k >= 8000 {
+                sq += (nav.state.estimate.tremor_tip_displacement_w_m - truth).norm_squared();
+                sq_truth += truth.norm_squared();
+                n += 1.0;
+            }
+        }
+        let (rms, rms_truth) = ((sq / n).sqrt(), (sq_truth / n).sqrt());
+        eprintln!("back half tremor output RMS error {rms:.3e} m of {rms_truth:.3e} m");
+        // The two sides differ by the trapezoid double integral's relative error, (w T)^2 / 6
+        // at w (two integrations of (w T)^2 / 12 each; the band-passes are the same filter).
+        let om = 2.0 * PI * w.f_hz;
+        let tol = 2.0 * (om * t).powi(2) / 6.0 * rms_truth;
+        assert!(
+            rms < tol,
+            "tremor output RMS error {rms} m > {tol} m (truth {rms_truth} m)"
+        );
+    }
+
+    /// The 3G-3A estimator with its accelerometer off the origin, at (10, -20, 30) mm: the
+    /// reading carries `alpha x p + Omega x (Omega x p)` (the gyro rates exact, alpha their
+    /// backward difference). Its bound adds to the 6A-derived one the backward difference's
+    /// error `(T/2) |d alpha/dt| |p|`, `(T/2) A w^3 |p|` = 4.6e-3 m/s^2, a cosine at w, twice
+    /// integrated: at most `2 (T/2) A w |p|` (2.3 um), doubled like the rest. The lever term
+    /// alone is `A w^2 |p|` = 0.15 m/s^2 (about 75 um twice integrated), its centripetal part
+    /// `(A w)^2 |p|` = 1.5e-4 m/s^2 (35 um over 1 s). Reset gives the first run back, bit for
+    /// bit.
+    #[test]
+    fn conventional_estimator_carries_the_accelerometer_lever_arm() {
+        let w = tremor_like();
+        let s0 = w.state(0.0);
+        let mut cfg = ConventionalConfig::paper_default();
+        cfg.accelerometer_position_b_m = Vector3::new(10e-3, -20e-3, 30e-3);
+        cfg.initial = InitialConditions {
+            attitude_wb: s0.attitude_wb,
+            angular_velocity_b_radps: s0.angular_velocity_b_radps,
+            velocity_w_mps: s0.velocity_w_mps,
+        };
+        let p = cfg.accelerometer_position_b_m;
+        let mut est = ConventionalEstimator::new(cfg).unwrap();
+        let tip = Vector3::new(0.0, 0.0, cfg.tip_distance_m);
+        let tip0 = s0.point_position_w(&tip);
+        let run = |est: &mut ConventionalEstimator| {
+            let mut err: f64 = 0.0;
+            let mut out = Vec::new();
+            for k in 0..=1000 {
+                let st = w.state(k as f64 * 1e-3);
+                let e = *est.step(&st.angular_velocity_b_radps, &st.specific_force_b(&p));
+                err = err.max((e.tip_displacement_w_m - (st.point_position_w(&tip) - tip0)).norm());
+                out.push(e);
+            }
+            (err, out)
+        };
+        let (err, first) = run(&mut est);
+        let om = 2.0 * PI * w.f_hz;
+        let backward = 2.0 * (1e-3 / 2.0) * w.amp_rad * om * p.norm();
+        let tol_tip = 2.0 * (leading_errors(&w, 1e-3, 1.0, true)[2] + backward);
+        eprintln!("conventional tip error, accelerometer off the origin {err:.3e} (tol {tol_tip:.3e})");
+        assert!(err < tol_tip, "tip error {err} > {tol_tip}");
+        est.reset();
+        assert_eq!(est.estimate().tip_displacement_w_m, Vector3::zeros());
+        let (_, again) = run(&mut est);
+        assert!(again == first, "a run after reset differs from the first");
     }
 }
