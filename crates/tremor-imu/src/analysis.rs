@@ -412,4 +412,102 @@ mod tests {
         let one = (1e-6f64 / 4.0).powi(2) * 2.0 * 3.85e-3;
         assert!((c3.origin_displacement_w_m2[(2, 2)] / one - 1.0).abs() < 1e-6);
     }
+
+    #[test]
+    fn closed_forms_on_unequal_sensors() {
+        // (180 / pi)^2, to the ulp.
+        assert!((DEG2_PER_RAD2 - 3282.806350011744).abs() < 1e-12);
+        // Eq. (17) as printed and the corrected fusion at sigma_i = 3, sigma_j = 4: sqrt(9/25),
+        // 12/5 (at equal sigmas of 2, sigma^2 = 2 sigma hides a product replaced by a sum).
+        assert!((eq17_as_printed(3.0, 4.0) - 0.6).abs() < 1e-15);
+        assert!((eq17_as_printed(4.0, 3.0) - 0.8).abs() < 1e-15);
+        assert!((fused_std(3.0, 4.0) - 2.4).abs() < 1e-15);
+    }
+
+    /// Eq. (25) through the 6A estimator with a different variance on every channel and one
+    /// channel noise-free: the angle covariance against the closed form, which takes each
+    /// channel's own variance (a zero variance gives a finite-difference step of its own).
+    #[test]
+    fn linearised_angle_covariance_takes_each_channel_variance() {
+        let var = [1e-3, 2e-3, 0.0, 4e-3, 5e-3, 6e-3];
+        let cfg = EstimatorConfig::paper_default();
+        let rest = BodyState::at_rest(UnitQuaternion::identity());
+        let c = per_sample_covariance_6a(&cfg, &rest, &var).unwrap();
+        let closed = six_a_angle_covariance_closed_form(&cfg.geometry, &var, cfg.sample_period_s);
+        let rel = (c.angle_b_rad2 - closed).norm() / closed.norm();
+        assert!(
+            rel < 1e-6,
+            "relative difference {rel}: {} against {closed}",
+            c.angle_b_rad2
+        );
+    }
+
+    /// Eq. (25) through the 3G-3A estimator with gyro noise alone, at rest with Z_B up: the
+    /// angle increment's variance is eq. (21), `T^2 / 4 (2 s_g^2)`, and the origin's horizontal
+    /// displacement increment carries it through gravity, `T^2 / 4 (dTheta x G0 z)` (the
+    /// trapezoids of the velocity and of the displacement, the second sample's reading
+    /// rotated by the angle error): `(T^2 / 4)^2 G0^2 var(dTheta)` on x and y, nothing on z.
+    /// With the accelerometer alone, `(T^2 / 4)^2 2 s_a^2` on every axis.
+    #[test]
+    fn gyro_noise_reaches_the_displacement_through_gravity() {
+        let cfg = ConventionalConfig::paper_default();
+        let t = cfg.sample_period_s;
+        let rest = BodyState::at_rest(UnitQuaternion::identity());
+        let gv = 2.0 / DEG2_PER_RAD2;
+        let c = per_sample_covariance_3g3a(&cfg, &rest, gv, 0.0).unwrap();
+        let angle = eq21_gyro_angle_variance(gv, t);
+        let horizontal = (t * t / 4.0).powi(2) * crate::G0 * crate::G0 * angle;
+        for d in 0..2 {
+            let v = c.origin_displacement_w_m2[(d, d)];
+            assert!(
+                (v / horizontal - 1.0).abs() < 1e-6,
+                "axis {d}: {v:e} against {horizontal:e}"
+            );
+        }
+        assert!(c.origin_displacement_w_m2[(2, 2)].abs() < 1e-9 * horizontal);
+        let av = 3.85e-3;
+        let c = per_sample_covariance_3g3a(&cfg, &rest, 0.0, av).unwrap();
+        let one = (t * t / 4.0).powi(2) * 2.0 * av;
+        for d in 0..3 {
+            let v = c.origin_displacement_w_m2[(d, d)];
+            assert!((v / one - 1.0).abs() < 1e-6, "axis {d}: {v:e} against {one:e}");
+        }
+    }
+
+    /// The growth rate of the compensated variant's rate error (review note 5) against the
+    /// estimator itself: a noise-free spin at 1 rad/s about X_B, the open-loop compensated
+    /// estimator started 1e-9 rad/s off on each axis. The error grows as `exp(rate t)` once
+    /// the fastest mode dominates: fitted from 1.0 s to 1.5 s (error 2e-5 to 2e-4 rad/s, still
+    /// linear), within 0.1 %. What separates the two: the implicit trapezoid's `(rate T)^2 /
+    /// 12` (6e-6) and the slower modes' remainder (measured: 2.5 % from 0.2 s to 0.6 s, 6e-4
+    /// from 0.6 s to 1.0 s, 1e-5 after). At rest there is no feedback: zero.
+    #[test]
+    fn compensated_error_growth_rate_is_the_estimator_s() {
+        let geo = Geometry::paper_default();
+        assert_eq!(compensated_error_growth_rate(&geo, &Vector3::zeros()), 0.0);
+        let w = Vector3::new(1.0, 0.0, 0.0);
+        let predicted = compensated_error_growth_rate(&geo, &w);
+        let spin = |t: f64| BodyState {
+            attitude_wb: UnitQuaternion::from_scaled_axis(w * t),
+            angular_velocity_b_radps: w,
+            ..BodyState::at_rest(UnitQuaternion::identity())
+        };
+        let mut cfg = known_state(&EstimatorConfig::paper_default(), &spin(0.0));
+        cfg.omega_variant = crate::estimator::OmegaVariant::CentripetalCompensated;
+        cfg.initial.angular_velocity_b_radps += Vector3::new(1e-9, 1e-9, 1e-9);
+        let t = cfg.sample_period_s;
+        let mut est = AllAccelerometerEstimator::new(cfg).unwrap();
+        let mut err = Vec::new();
+        for k in 0..=1500 {
+            let e = est.step(&ideal_readings(&geo, &spin(k as f64 * t)));
+            err.push((e.angular_velocity_b_radps - w).norm());
+        }
+        let measured = (err[1500] / err[1000]).ln() / (500.0 * t);
+        eprintln!("growth rate at 1 rad/s about X_B: predicted {predicted:.4} /s, measured {measured:.4} /s");
+        assert!(predicted > 0.0);
+        assert!(
+            (measured / predicted - 1.0).abs() < 1e-3,
+            "measured {measured} /s against predicted {predicted} /s"
+        );
+    }
 }
