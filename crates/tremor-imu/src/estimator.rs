@@ -306,10 +306,7 @@ impl<T: Lane> Navigator<T> {
         if !first {
             // Eq. (5), trapezoidal.
             e.angular_displacement_b_rad += (omega_prev + s.omega_b) * half_t;
-            // Eqs. (6)-(8) integrated exactly over the sample (review note 3): the rotation
-            // vector of a rate varying linearly from omega_prev to omega, to third order in T,
-            // including the two-sample coning term (T^2 / 12) omega_prev x omega.
-            let phi = (omega_prev + s.omega_b) * half_t + omega_prev.cross(&s.omega_b) * (t * t / c(12.0));
+            let phi = rotation_vector(&omega_prev, &s.omega_b, half_t, t * t / c(12.0));
             e.attitude_wb *= rotation_quaternion(&phi);
         }
         e.angular_velocity_b_radps = s.omega_b;
@@ -407,6 +404,15 @@ impl<T: Lane> Navigator<T> {
 /// about Z_B (paper geometry); the loop's proportional gain (13.3 /s at 1.5 Hz) outruns that
 /// up to about 1.6 rad/s, so 1 rad/s (hand-held voluntary rates are a few tenths).
 pub const COMPENSATION_LIMIT_RADPS: f64 = 1.0;
+
+/// Eqs. (6)-(8) integrated exactly over the sample (review note 3): the rotation vector of a
+/// rate varying linearly from `w0` to `w1`, to third order in T, including the two-sample
+/// coning term `(T^2 / 12) w0 x w1` (`half_t` = T / 2, `t2_12` = T^2 / 12). The attitude step
+/// of the navigation and of the drift bounding's loop attitude.
+#[inline(always)]
+fn rotation_vector<T: Lane>(w0: &Vector3<T>, w1: &Vector3<T>, half_t: T, t2_12: T) -> Vector3<T> {
+    (w0 + w1) * half_t + w0.cross(w1) * t2_12
+}
 
 /// Largest |phi| that [`rotation_quaternion`] takes by series, rad.
 const SERIES_MAX_ANGLE_RAD: f64 = 0.0625;
@@ -822,7 +828,7 @@ impl<T: Lane> AllAccelerometerEstimator<T> {
         let omega_c = omega + delta;
         let rate = omega_c + e.component_mul(&splat3(&d.kp));
         let prev = st.previous_loop_rate_b_radps;
-        let phi = (prev + rate) * c(d.half_t) + prev.cross(&rate) * c(d.t2_12);
+        let phi = rotation_vector(&prev, &rate, c(d.half_t), c(d.t2_12));
         let q = (st.loop_attitude_wb * rotation_quaternion(&phi)).into_inner();
         // One Newton step back to unit norm (the drift per sample is a few ulps).
         let q = q * (c(1.5) - c(0.5) * q.norm_squared());
