@@ -248,11 +248,8 @@ pub fn per_sample_covariance_3g3a(
     ConventionalEstimator::new(cfg)?;
     let w = state.angular_velocity_b_radps;
     let f = state.specific_force_b(&cfg.accelerometer_position_b_m);
-    let mut x0 = SVector::<f64, 12>::zeros();
-    for half in 0..2 {
-        x0.fixed_rows_mut::<3>(6 * half).copy_from(&w);
-        x0.fixed_rows_mut::<3>(6 * half + 3).copy_from(&f);
-    }
+    // Gyro and accelerometer at t, then at t + T.
+    let x0 = SVector::<f64, 12>::from_iterator(w.iter().chain(&f).chain(w.iter()).chain(&f).copied());
     let var = SVector::<f64, 12>::from_fn(|k, _| if k % 6 < 3 { gyro_variance } else { accel_variance });
     let h = var.map(|v| if v > 0.0 { v.sqrt() } else { 1e-3 });
     let j = jacobian(&x0, &h, |x| {
@@ -475,39 +472,42 @@ mod tests {
     }
 
     /// The growth rate of the compensated variant's rate error (review note 5) against the
-    /// estimator itself: a noise-free spin at 1 rad/s about X_B, the open-loop compensated
-    /// estimator started 1e-9 rad/s off on each axis. The error grows as `exp(rate t)` once
+    /// estimator itself: a noise-free spin at 1 rad/s about X_B and about a general axis, the
+    /// open-loop compensated estimator started 1e-9 rad/s off on each axis. The error grows as `exp(rate t)` once
     /// the fastest mode dominates: fitted from 1.0 s to 1.5 s (error 2e-5 to 2e-4 rad/s, still
     /// linear), within 0.1 %. What separates the two: the implicit trapezoid's `(rate T)^2 /
-    /// 12` (6e-6) and the slower modes' remainder (measured: 2.5 % from 0.2 s to 0.6 s, 6e-4
-    /// from 0.6 s to 1.0 s, 1e-5 after). At rest there is no feedback: zero.
+    /// 12` (6e-6) and the slower modes' remainder (measured about X_B: 2.5 % from 0.2 s to
+    /// 0.6 s, 6e-4 from 0.6 s to 1.0 s, 1e-5 after; 3e-4 after 1 s on the general axis). At
+    /// rest there is no feedback: zero.
     #[test]
     fn compensated_error_growth_rate_is_the_estimator_s() {
         let geo = Geometry::paper_default();
         assert_eq!(compensated_error_growth_rate(&geo, &Vector3::zeros()), 0.0);
-        let w = Vector3::new(1.0, 0.0, 0.0);
-        let predicted = compensated_error_growth_rate(&geo, &w);
-        let spin = |t: f64| BodyState {
-            attitude_wb: UnitQuaternion::from_scaled_axis(w * t),
-            angular_velocity_b_radps: w,
-            ..BodyState::at_rest(UnitQuaternion::identity())
-        };
-        let mut cfg = known_state(&EstimatorConfig::paper_default(), &spin(0.0));
-        cfg.omega_variant = crate::estimator::OmegaVariant::CentripetalCompensated;
-        cfg.initial.angular_velocity_b_radps += Vector3::new(1e-9, 1e-9, 1e-9);
-        let t = cfg.sample_period_s;
-        let mut est = AllAccelerometerEstimator::new(cfg).unwrap();
-        let mut err = Vec::new();
-        for k in 0..=1500 {
-            let e = est.step(&ideal_readings(&geo, &spin(k as f64 * t)));
-            err.push((e.angular_velocity_b_radps - w).norm());
+        for axis in [Vector3::x(), Vector3::new(0.3, -0.5, 0.8).normalize()] {
+            let w = axis;
+            let predicted = compensated_error_growth_rate(&geo, &w);
+            let spin = |t: f64| BodyState {
+                attitude_wb: UnitQuaternion::from_scaled_axis(w * t),
+                angular_velocity_b_radps: w,
+                ..BodyState::at_rest(UnitQuaternion::identity())
+            };
+            let mut cfg = known_state(&EstimatorConfig::paper_default(), &spin(0.0));
+            cfg.omega_variant = crate::estimator::OmegaVariant::CentripetalCompensated;
+            cfg.initial.angular_velocity_b_radps += Vector3::new(1e-9, 1e-9, 1e-9);
+            let t = cfg.sample_period_s;
+            let mut est = AllAccelerometerEstimator::new(cfg).unwrap();
+            let mut err = Vec::new();
+            for k in 0..=1500 {
+                let e = est.step(&ideal_readings(&geo, &spin(k as f64 * t)));
+                err.push((e.angular_velocity_b_radps - w).norm());
+            }
+            let measured = (err[1500] / err[1000]).ln() / (500.0 * t);
+            eprintln!("growth rate at 1 rad/s about {axis:?}: predicted {predicted:.4} /s, measured {measured:.4} /s");
+            assert!(predicted > 0.0);
+            assert!(
+                (measured / predicted - 1.0).abs() < 1e-3,
+                "about {axis:?}: measured {measured} /s against predicted {predicted} /s"
+            );
         }
-        let measured = (err[1500] / err[1000]).ln() / (500.0 * t);
-        eprintln!("growth rate at 1 rad/s about X_B: predicted {predicted:.4} /s, measured {measured:.4} /s");
-        assert!(predicted > 0.0);
-        assert!(
-            (measured / predicted - 1.0).abs() < 1e-3,
-            "measured {measured} /s against predicted {predicted} /s"
-        );
     }
 }
