@@ -816,6 +816,10 @@ impl<T: Lane> AllAccelerometerEstimator<T> {
         // 2e-3 rad.
         let phi = (st.previous_loop_rate_b_radps + omega) * c(d.half_t);
         let up = up - phi.cross(&up);
+        // Back to unit length (it is sqrt(1 + |phi x up|^2)), for the loop error and the yaw
+        // leak: at any rate both stay bounded, also at the 1e5 rad/s of the FMU robustness
+        // tests, where |phi| = 100 rad and the first-order prediction means nothing.
+        let up = up * (c(1.0) / up.norm_squared().simd_sqrt());
         let f2 = f_o.norm_squared();
         // No reference in free fall (|f| below 1 % of g): no correction.
         let usable = f2.simd_gt(c(1e-4 * G0 * G0));
