@@ -22,9 +22,8 @@
 //!    `q_c` and loop rate `Omega_c` (the integral of eq. 3 with the integral correction
 //!    `Ki e` added and the vertical component leaked). Loop error `e = f/|f| x (q_c^-1 z_W)`,
 //!    with `q_c^-1 z_W` predicted from the previous sample's `q_c` to this sample by the
-//!    uncorrected rate step (first order), so that the loop does not take one sample's
-//!    rotation, `|Omega| T`, for tilt error;
-//!    `f` the fused specific force of eq. (14) without its angular-acceleration term (that
+//!    uncorrected rate step (first order, normalised), so that the loop does not take one
+//!    sample's rotation, `|Omega| T`, for tilt error; `f` the fused specific force of eq. (14) without its angular-acceleration term (that
 //!    term carries the noise of alpha, the drive of the rate error itself: left in, the two
 //!    add or cancel with the orientation, tilt RMS at rest 0.30 deg Z_B up against 0.16 deg
 //!    upside down; without it the reference is off by the true `alpha x p` of voluntary
