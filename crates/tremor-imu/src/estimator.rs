@@ -1905,4 +1905,24 @@ mod tests {
         let (_, again) = run(&mut est);
         assert!(again == first, "a run after reset differs from the first");
     }
+
+    /// Far outside any hand motion, the FMU robustness tests' 1e5 rad/s about three axes: the
+    /// drift-bounded estimate stays finite (the loop's predicted vertical is renormalised; at
+    /// |phi| = 100 rad its first-order length is 100, and the yaw leak then overflowed).
+    #[test]
+    fn drift_bounded_estimate_stays_finite_at_extreme_rates() {
+        let geo = Geometry::paper_default();
+        let w = Vector3::new(1e5, -1e5, 1e5);
+        let mut est = AllAccelerometerEstimator::new(EstimatorConfig::drift_bounded_default()).unwrap();
+        for k in 0..50 {
+            let e = est.step(&ideal_readings(
+                &geo,
+                &spin(UnitQuaternion::identity(), w, k as f64 * 1e-3),
+            ));
+            for v in e.vectors() {
+                assert!(v.iter().all(|x| x.is_finite()), "sample {k}: {v:?}");
+            }
+            assert!(e.attitude_wb.coords.iter().all(|x| x.is_finite()), "sample {k}");
+        }
+    }
 }
