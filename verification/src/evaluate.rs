@@ -1174,7 +1174,7 @@ fn end_to_end_figures(cx: &mut Ctx, s6: &[RunStats], s3: &[RunStats]) {
                 let kmax = (100.0 / w.freq(1)) as usize;
                 let f: Vec<f64> = (1..=kmax).map(|k| w.freq(k)).collect();
                 let p: Vec<f64> = (1..=kmax)
-                    .map(|k| s.iter().map(|r| r.psd[d][k]).sum::<f64>() / s.len() as f64 * 1e12)
+                    .map(|k| crate::stats::mean(s.iter().map(|r| r.psd[d][k])) * 1e12)
                     .collect();
                 cx.plots
                     .psd

@@ -494,7 +494,7 @@ fn soak_scatter(
             );
             // Measured scatter of the window RMS over every window of the soak.
             let x: Vec<f64> = windows.iter().map(|v| v[f][d]).collect();
-            let m = x.iter().sum::<f64>() / x.len() as f64;
+            let m = crate::stats::mean(x.iter().copied());
             let cv = if x.len() > 1 {
                 (x.iter().map(|v| (v - m).powi(2)).sum::<f64>() / (x.len() - 1) as f64).sqrt() / m
             } else {
@@ -1139,7 +1139,7 @@ mod soak_trend {
             let rel: Vec<String> = (0..3)
                 .map(|d| {
                     let r: Vec<f64> = rows.iter().map(|x| x[w][d] / x[0][d]).collect();
-                    let m = r.iter().sum::<f64>() / r.len() as f64;
+                    let m = crate::stats::mean(r.iter().copied());
                     let sd = (r.iter().map(|v| (v - m).powi(2)).sum::<f64>() / (r.len() - 1) as f64).sqrt();
                     format!("{} {m:.4} +- {:.4}", AXES[d], sd / (r.len() as f64).sqrt())
                 })

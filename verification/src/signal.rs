@@ -92,7 +92,7 @@ impl Welch {
                 seg.iter().zip(&win).map(|(v, w)| ((v - m) * w).powi(2)).sum::<f64>() / u
             })
             .collect();
-        segs.iter().sum::<f64>() / segs.len() as f64
+        crate::stats::mean(segs.iter().copied())
     }
 
     /// Frequency of bin k, Hz.

@@ -41,6 +41,13 @@ pub fn nan_max(xs: impl IntoIterator<Item = f64>) -> f64 {
     })
 }
 
+/// Arithmetic mean of `xs` (their sum in order, over their count), NaN if there are none.
+pub fn mean(xs: impl IntoIterator<Item = f64>) -> f64 {
+    let mut n = 0usize;
+    let sum: f64 = xs.into_iter().inspect(|_| n += 1).sum();
+    sum / n as f64
+}
+
 /// Smallest of `xs`, NaN if any is NaN, +inf if there are none.
 pub fn nan_min(xs: impl IntoIterator<Item = f64>) -> f64 {
     -nan_max(xs.into_iter().map(|x| -x))
@@ -228,6 +235,13 @@ pub fn round_sig(x: f64, sig: usize) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn mean_of_values_of_one_and_of_none() {
+        assert_eq!(mean([1.0, 2.0, 3.0, 4.0]), 2.5);
+        assert_eq!(mean([-7.25]), -7.25);
+        assert!(mean(std::iter::empty()).is_nan());
+    }
 
     #[test]
     fn chi2_matches_tabulated_values() {

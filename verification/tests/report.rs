@@ -58,7 +58,7 @@ fn fmu_part() -> FmuResults {
 
 #[test]
 fn test_configuration_report() {
-    let (one, _, fmu) = one_thread();
+    let (one, plots, fmu) = one_thread();
     let (two, _) = run(3, fmu);
     // Deterministic regardless of the thread count (fixed per-trial seeds, ordered reductions).
     assert_eq!(one.redacted().to_json(), two.redacted().to_json());
@@ -105,6 +105,33 @@ fn test_configuration_report() {
             "figure {} has no configuration {}",
             f.id,
             f.configuration
+        );
+    }
+    // The tremor figure's curves (not in the snapshots) are in the unit of its axis, um: the
+    // estimates and the true tremor have the RMS of the band-passed truth within a factor 3
+    // (measured: true tremor 1.003; the paper estimator's, natively and through the FMU, 0.58,
+    // R-TREMOR's finding). A curve scaled by 1e-6 instead of 1e6 survived cargo-mutants.
+    let rms = |v: &[f64]| (v.iter().map(|x| x * x).sum::<f64>() / v.len() as f64).sqrt();
+    let truth = plots
+        .tremor
+        .iter()
+        .find(|s| s.0 == "band-passed truth")
+        .expect("truth curve");
+    let reference = rms(&truth.2);
+    assert!(
+        reference > 1.0 && reference < 1e3,
+        "band-passed truth RMS {reference} um"
+    );
+    for (label, t, y) in &plots.tremor {
+        assert_eq!(t.len(), y.len(), "{label}");
+        let ratio = rms(y) / reference;
+        eprintln!(
+            "tremor figure: {label}: RMS {:.3} um, {ratio:.3} of the band-passed truth",
+            rms(y)
+        );
+        assert!(
+            (1.0 / 3.0..3.0).contains(&ratio),
+            "{label}: RMS {ratio} of the band-passed truth"
         );
     }
     let r = one.redacted();
