@@ -134,6 +134,37 @@ fn test_configuration_report() {
             "{label}: RMS {ratio} of the band-passed truth"
         );
     }
+    // The tip-noise PSD figure (um^2/Hz, not in the snapshots) summed over its 8-12 Hz bins
+    // (edges included, as `signal::band_power`) gives the R-RES-E2E figure of the same runs,
+    // which is that band power of the mean PSD: equal up to the figure's rounding to six
+    // significant digits (5e-6 relative at most; measured 5e-7).
+    for a in ["x", "y", "z"] {
+        let (_, f, p) = plots
+            .psd
+            .iter()
+            .find(|s| s.0 == format!("6A tip {a}"))
+            .expect("PSD curve");
+        let df = f[1] - f[0];
+        let band: f64 = f
+            .iter()
+            .zip(p)
+            .filter(|(f, _)| (8.0..=12.0).contains(*f))
+            .map(|(_, p)| p * df)
+            .sum();
+        let fig = one
+            .figures
+            .iter()
+            .find(|g| g.id == format!("res.e2e.6a.band_rms_{a}"))
+            .expect("R-RES-E2E figure");
+        let ratio = band.sqrt() / fig.value;
+        eprintln!(
+            "PSD figure {a}: 8-12 Hz {:.4} um against the figure's {:.4} um ({:.3e})",
+            band.sqrt(),
+            fig.value,
+            ratio - 1.0
+        );
+        assert!((ratio - 1.0).abs() < 1e-5, "{a}: PSD band RMS {ratio} of the figure");
+    }
     let r = one.redacted();
     insta::assert_snapshot!("report_test_config_json", r.to_json());
     insta::assert_snapshot!("report_test_config_md", r.to_markdown());
