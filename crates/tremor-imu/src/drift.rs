@@ -23,11 +23,12 @@
 //!    `Ki e` added and the vertical component leaked). Loop error `e = f/|f| x (q_c^-1 z_W)`,
 //!    with `q_c^-1 z_W` predicted from the previous sample's `q_c` to this sample by the
 //!    uncorrected rate step (first order, normalised), so that the loop does not take one
-//!    sample's rotation, `|Omega| T`, for tilt error; `f` the fused specific force of eq. (14) without its angular-acceleration term (that
-//!    term carries the noise of alpha, the drive of the rate error itself: left in, the two
-//!    add or cancel with the orientation, tilt RMS at rest 0.30 deg Z_B up against 0.16 deg
-//!    upside down; without it the reference is off by the true `alpha x p` of voluntary
-//!    rotation, about 0.1 deg). Closed loop: `H = (Kp s + Ki) / (s^2 + Kp s + Ki)`,
+//!    sample's rotation, `|Omega| T`, for tilt error; `f` the fused specific force of eq.
+//!    (14) without its angular-acceleration term (that term carries the noise of alpha, the
+//!    drive of the rate error itself: left in, the two add or cancel with the orientation,
+//!    tilt RMS at rest 0.30 deg Z_B up against 0.16 deg upside down; without it the
+//!    reference is off by the true `alpha x p` of voluntary rotation, about 0.1 deg). Closed
+//!    loop: `H = (Kp s + Ki) / (s^2 + Kp s + Ki)`,
 //!    `Kp = 2 zeta w_n`, `Ki = w_n^2`; tilt error `H c + (1 - H) n` (`n` the open-loop
 //!    attitude error), variance from the drive `q / (4 zeta w_n^3)` per axis. `w_n` is scaled
 //!    per body axis by `(q_d / q_min)^(1/3)` ([`DriftCorrection::axis_scales`]) so that Z_B,
