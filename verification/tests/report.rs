@@ -111,7 +111,7 @@ fn test_configuration_report() {
     // estimates and the true tremor have the RMS of the band-passed truth within a factor 3
     // (measured: true tremor 1.003; the paper estimator's, natively and through the FMU, 0.58,
     // R-TREMOR's finding). A curve scaled by 1e-6 instead of 1e6 survived cargo-mutants.
-    let rms = |v: &[f64]| (v.iter().map(|x| x * x).sum::<f64>() / v.len() as f64).sqrt();
+    let rms = |v: &[f64]| verification::stats::mean(v.iter().map(|x| x * x)).sqrt();
     let truth = plots
         .tremor
         .iter()

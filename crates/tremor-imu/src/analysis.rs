@@ -473,9 +473,9 @@ mod tests {
 
     /// The growth rate of the compensated variant's rate error (review note 5) against the
     /// estimator itself: a noise-free spin at 1 rad/s about X_B and about a general axis, the
-    /// open-loop compensated estimator started 1e-9 rad/s off on each axis. The error grows as `exp(rate t)` once
-    /// the fastest mode dominates: fitted from 1.0 s to 1.5 s (error 2e-5 to 2e-4 rad/s, still
-    /// linear), within 0.1 %. What separates the two: the implicit trapezoid's `(rate T)^2 /
+    /// open-loop compensated estimator started 1e-9 rad/s off on each axis. The error grows
+    /// as `exp(rate t)` once the fastest mode dominates: fitted from 1.0 s to 1.5 s (error
+    /// 2e-5 to 2e-4 rad/s, still linear), within 0.1 %. What separates the two: the implicit trapezoid's `(rate T)^2 /
     /// 12` (6e-6) and the slower modes' remainder (measured about X_B: 2.5 % from 0.2 s to
     /// 0.6 s, 6e-4 from 0.6 s to 1.0 s, 1e-5 after; 3e-4 after 1 s on the general axis). At
     /// rest there is no feedback: zero.
@@ -483,8 +483,7 @@ mod tests {
     fn compensated_error_growth_rate_is_the_estimator_s() {
         let geo = Geometry::paper_default();
         assert_eq!(compensated_error_growth_rate(&geo, &Vector3::zeros()), 0.0);
-        for axis in [Vector3::x(), Vector3::new(0.3, -0.5, 0.8).normalize()] {
-            let w = axis;
+        for w in [Vector3::x(), Vector3::new(0.3, -0.5, 0.8).normalize()] {
             let predicted = compensated_error_growth_rate(&geo, &w);
             let spin = |t: f64| BodyState {
                 attitude_wb: UnitQuaternion::from_scaled_axis(w * t),
@@ -502,11 +501,11 @@ mod tests {
                 err.push((e.angular_velocity_b_radps - w).norm());
             }
             let measured = (err[1500] / err[1000]).ln() / (500.0 * t);
-            eprintln!("growth rate at 1 rad/s about {axis:?}: predicted {predicted:.4} /s, measured {measured:.4} /s");
+            eprintln!("growth rate at 1 rad/s about {w:?}: predicted {predicted:.4} /s, measured {measured:.4} /s");
             assert!(predicted > 0.0);
             assert!(
                 (measured / predicted - 1.0).abs() < 1e-3,
-                "about {axis:?}: measured {measured} /s against predicted {predicted} /s"
+                "about {w:?}: measured {measured} /s against predicted {predicted} /s"
             );
         }
     }
