@@ -24,8 +24,8 @@ use crate::report::{Builder, Method, Plots, Report, RequirementResult, Summary, 
 use crate::scenario::*;
 use crate::signal::{Welch, sine_fit};
 use crate::stats::{
-    Interval, Moments, Z95, Z999, mean_interval, nan_max, nan_min, parallel_moments, splitmix64, sqrt_floor0,
-    variance_interval,
+    Interval, LogRatio, Moments, Z95, Z999, mean_interval, nan_max, nan_min, parallel_moments, rel_diff, splitmix64,
+    sqrt_floor0, variance_interval,
 };
 use crate::verdict::{Acceptance, Bound, Evidence, decide};
 use nalgebra::{Complex, UnitQuaternion, Vector3};
@@ -326,7 +326,7 @@ fn table1(cx: &mut Ctx, ps: &PerSample) {
     }
     let closed =
         six_a_angle_covariance_closed_form(&Geometry::paper_default(), &[PAPER_ACCEL_VARIANCE_MPS2_SQ; 6], T_S);
-    let rel = (ps.c6.angle_b_rad2 - closed).norm() / closed.norm();
+    let rel = rel_diff(&ps.c6.angle_b_rad2, &closed);
     cx.b.check(
         "chk.t1.cov6a_vs_closed_form",
         "T1-VAR-6A-THXY",
@@ -506,11 +506,9 @@ fn table1(cx: &mut Ctx, ps: &PerSample) {
                 for (k, name) in axes_of(meas) {
                     let red = (1.0 - (diag(&ps.c6, k) / diag(&ps.c3, k)).sqrt()) * 100.0;
                     let redm = (1.0 - (diag(&ps.c6m, k) / diag(&ps.c3m, k)).sqrt()) * 100.0;
-                    let (s6, s3) = (ps.m6.variance(k), ps.m3.variance(k));
-                    let lr = 0.5 * (s6 / s3).ln();
-                    let se = (0.5 / (ps.m6.n - 1) as f64 + 0.5 / (ps.m3.n - 1) as f64).sqrt();
-                    let mc = (1.0 - lr.exp()) * 100.0;
-                    let to_red = |z: f64| Interval::new(lr - z * se, lr + z * se).map(|x| (1.0 - x.exp()) * 100.0);
+                    let lr = LogRatio::independent(&ps.m6, k, &ps.m3, k).of_std();
+                    let mc = (1.0 - lr.value.exp()) * 100.0;
+                    let to_red = |z: f64| lr.interval(z).map(|x| (1.0 - x.exp()) * 100.0);
                     cx.b.fig(
                         &format!("{fig_base}.{name}.cov"),
                         &id,
@@ -653,10 +651,8 @@ fn eq17(cx: &mut Ctx, ps: &PerSample) {
     for k in 3..6 {
         let a = AXES[k - 3];
         let r = (diag(&ps.c6, k) / diag(&ps.c3, k)).sqrt();
-        let lr = 0.5 * (ps.m6.variance(k) / ps.m3.variance(k)).ln();
-        let se = (0.5 / (ps.m6.n - 1) as f64 + 0.5 / (ps.m3.n - 1) as f64).sqrt();
-        let ci = Interval::new((lr - Z95 * se).exp(), (lr + Z95 * se).exp());
-        let ci9 = Interval::new((lr - Z999 * se).exp(), (lr + Z999 * se).exp());
+        let l = LogRatio::independent(&ps.m6, k, &ps.m3, k).of_std();
+        let (lr, ci, ci9) = (l.value, l.interval(Z95).map(f64::exp), l.interval(Z999).map(f64::exp));
         let rm = (diag(&ps.c6m, k) / diag(&ps.c3m, k)).sqrt();
         cx.b.check(
             &format!("chk.eq17.mc_vs_cov.d_{a}"),
@@ -787,10 +783,8 @@ fn eq26(cx: &mut Ctx, ps: &PerSample) {
         b.finish()
     }
     for d in [0usize, 2] {
-        let lr = (ps.m6.variance(d) / m2.variance(d)).ln();
-        let se = (2.0 / (ps.m6.n - 1) as f64 + 2.0 / (m2.n - 1) as f64).sqrt();
-        let ci = Interval::new((lr - Z95 * se).exp(), (lr + Z95 * se).exp());
-        let ci9 = Interval::new((lr - Z999 * se).exp(), (lr + Z999 * se).exp());
+        let l = LogRatio::independent(&ps.m6, d, &m2, d);
+        let (lr, ci, ci9) = (l.value, l.interval(Z95).map(f64::exp), l.interval(Z999).map(f64::exp));
         cx.b.fig(
             &format!("eq26.law.k2.theta_{}.mc", AXES[d]),
             id,
@@ -830,13 +824,11 @@ fn eq26(cx: &mut Ctx, ps: &PerSample) {
         None,
         "persample.cov",
     );
-    let lr = (ps.m6.variance(0) / ps.m6.variance(1)).ln();
-    // theta_x and theta_y increments are correlated (same readings): for Gaussian increments
-    // with correlation rho, Var ln s^2 = 2 / (n - 1) and Cov(ln s_x^2, ln s_y^2) = 2 rho^2 / (n - 1)
-    // (delta method), so Var ln(s_x^2 / s_y^2) = 4 (1 - rho^2) / (n - 1), with the sample rho.
-    let rho = ps.m6.correlation(0, 1);
-    let se = (4.0 * (1.0 - rho * rho) / (ps.m6.n - 1) as f64).sqrt();
-    let ci = Interval::new((lr - Z95 * se).exp(), (lr + Z95 * se).exp());
+    // theta_x and theta_y increments are correlated (same readings): the log ratio's error
+    // takes their sample correlation (LogRatio::paired).
+    let l = LogRatio::paired(&ps.m6, 0, 1);
+    let (lr, rho) = (l.value, ps.m6.correlation(0, 1));
+    let ci = l.interval(Z95).map(f64::exp);
     cx.b.fig(
         "eq26.xy.var_ratio.mc",
         id,
@@ -847,7 +839,7 @@ fn eq26(cx: &mut Ctx, ps: &PerSample) {
         Some(ci),
         "persample.mc",
     );
-    let ci9 = Interval::new((lr - Z999 * se).exp(), (lr + Z999 * se).exp());
+    let ci9 = l.interval(Z999).map(f64::exp);
     cx.b.check("chk.eq26.xy.mc", id, "Monte Carlo 99.9 % interval of var theta_x / var theta_y (log ratio, with the sample correlation of theta_x and theta_y) contains 1", ci9.contains(1.0), format!("{} in {} (sample correlation {})", fmt(lr.exp()), fmt_ci(&ci9), fmt(rho)));
     let mut acc = Acceptance::new();
     acc.native(
@@ -912,7 +904,7 @@ fn eq26(cx: &mut Ctx, ps: &PerSample) {
     ] {
         let c = angle_cov_at(1.0, closure);
         if closure == PaperClosure::default() {
-            let rel = (c.angle_b_rad2 - ps.c6.angle_b_rad2).norm() / ps.c6.angle_b_rad2.norm();
+            let rel = rel_diff(&c.angle_b_rad2, &ps.c6.angle_b_rad2);
             cx.b.check(
                 "chk.eq26.coef.default_closure",
                 id,

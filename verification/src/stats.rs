@@ -98,6 +98,53 @@ pub fn mean_interval(x: &[f64], level: f64) -> (f64, Interval) {
     (m, Interval::new(m - h, m + h))
 }
 
+/// Frobenius relative difference `|a - reference| / |reference|` of two matrices.
+pub fn rel_diff<const R: usize, const C: usize>(
+    a: &nalgebra::SMatrix<f64, R, C>,
+    reference: &nalgebra::SMatrix<f64, R, C>,
+) -> f64 {
+    (a - reference).norm() / reference.norm()
+}
+
+/// The log of a ratio of two sample variances and the standard error of its normal
+/// approximation (delta method, Gaussian samples: `Var ln s^2 = 2 / (n - 1)`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LogRatio {
+    pub value: f64,
+    pub se: f64,
+}
+
+impl LogRatio {
+    /// `ln(s_a^2 / s_b^2)` of quantity `k` of `a` and `l` of `b`, two independent samples:
+    /// `se^2 = 2 / (n_a - 1) + 2 / (n_b - 1)`.
+    pub fn independent<const N: usize, const M: usize>(a: &Moments<N>, k: usize, b: &Moments<M>, l: usize) -> Self {
+        LogRatio {
+            value: (a.variance(k) / b.variance(l)).ln(),
+            se: (2.0 / (a.n - 1) as f64 + 2.0 / (b.n - 1) as f64).sqrt(),
+        }
+    }
+    /// `ln(s_k^2 / s_l^2)` of two quantities of one sample with sample correlation `rho`:
+    /// `Cov(ln s_k^2, ln s_l^2) = 2 rho^2 / (n - 1)`, so `se^2 = 4 (1 - rho^2) / (n - 1)`.
+    pub fn paired<const N: usize>(m: &Moments<N>, k: usize, l: usize) -> Self {
+        let rho = m.correlation(k, l);
+        LogRatio {
+            value: (m.variance(k) / m.variance(l)).ln(),
+            se: (4.0 * (1.0 - rho * rho) / (m.n - 1) as f64).sqrt(),
+        }
+    }
+    /// The log ratio of the standard deviations: half the value and half the error.
+    pub fn of_std(self) -> Self {
+        LogRatio {
+            value: 0.5 * self.value,
+            se: 0.5 * self.se,
+        }
+    }
+    /// `value -+ z se`, in log space (map it through `exp` for the ratio).
+    pub fn interval(&self, z: f64) -> Interval {
+        Interval::new(self.value - z * self.se, self.value + z * self.se)
+    }
+}
+
 /// SplitMix64: the per-trial seed `splitmix64(base + i)`, independent of thread count.
 pub fn splitmix64(x: u64) -> u64 {
     let mut z = x.wrapping_add(0x9E37_79B9_7F4A_7C15);
@@ -241,6 +288,47 @@ mod tests {
         assert_eq!(mean([1.0, 2.0, 3.0, 4.0]), 2.5);
         assert_eq!(mean([-7.25]), -7.25);
         assert!(mean(std::iter::empty()).is_nan());
+    }
+
+    #[test]
+    fn rel_diff_is_relative_to_the_reference() {
+        let r = nalgebra::Matrix2::new(3.0, 0.0, 0.0, 4.0);
+        let a = nalgebra::Matrix2::new(3.0, 1.0, 0.0, 4.0);
+        assert_eq!(rel_diff(&a, &r), 0.2);
+        assert_eq!(rel_diff(&r, &a), 1.0 / 26f64.sqrt());
+        assert_eq!(rel_diff(&(r * 3.0), &r), 2.0);
+        assert_eq!(rel_diff(&r, &r), 0.0);
+    }
+
+    fn moments_of(rows: &[[f64; 2]]) -> Moments<2> {
+        let mut m = Moments::default();
+        rows.iter().for_each(|x| m.push(x));
+        m
+    }
+
+    #[test]
+    fn log_ratios_and_their_standard_errors() {
+        // Sample variances: a col 0 (1, 3, 5) -> 4, col 1 (0, 0, 3) -> 3; b col 0 (0, 2, 0, 2, 6)
+        // -> 6, n 3 and 5.
+        let a = moments_of(&[[1.0, 0.0], [3.0, 0.0], [5.0, 3.0]]);
+        let b = moments_of(&[[0.0, 0.0], [2.0, 0.0], [0.0, 0.0], [2.0, 0.0], [6.0, 0.0]]);
+        let r = LogRatio::independent(&a, 0, &b, 0);
+        assert!((r.value - (4.0f64 / 6.0).ln()).abs() < 1e-15, "{r:?}");
+        assert_eq!(r.se, 1.5f64.sqrt(), "2/2 + 2/4");
+        let r = LogRatio::independent(&a, 1, &a, 0);
+        assert!((r.value - 0.75f64.ln()).abs() < 1e-15, "{r:?}");
+        assert_eq!(r.se, 2f64.sqrt(), "2/2 + 2/2");
+        let s = r.of_std();
+        assert_eq!((s.value, s.se), (0.5 * r.value, 0.5 * 2f64.sqrt()));
+        let i = s.interval(3.0);
+        assert_eq!((i.lo, i.hi), (s.value - 3.0 * s.se, s.value + 3.0 * s.se));
+        // Paired: correlation of (1, 3, 5) with (0, 0, 3) is 3 / sqrt(4 * 3) = sqrt(3) / 2.
+        let p = LogRatio::paired(&a, 0, 1);
+        assert!((p.value - (4.0f64 / 3.0).ln()).abs() < 1e-15, "{p:?}");
+        assert!((p.se - (4.0 * (1.0 - 0.75) / 2.0f64).sqrt()).abs() < 1e-15, "{p:?}");
+        // Uncorrelated halves of one sample: the paired error is the independent one's.
+        let u = moments_of(&[[1.0, 1.0], [-1.0, 1.0], [1.0, -1.0], [-1.0, -1.0]]);
+        assert_eq!(LogRatio::paired(&u, 0, 1).se, LogRatio::independent(&u, 0, &u, 1).se);
     }
 
     #[test]
