@@ -122,7 +122,16 @@ fn test_configuration_report() {
         reference > 1.0 && reference < 1e3,
         "band-passed truth RMS {reference} um"
     );
+    // Every curve is on the truth's time axis, a window after the start-up transient that the
+    // analysis discards (two mutants that moved the native window to t = 0 survived).
+    let cfg = RunConfig::test();
+    let (t0, t1) = (truth.1[0], truth.1[truth.1.len() - 1]);
+    assert!(
+        t0 >= cfg.e2e_discard_s && t1 < cfg.tremor_duration_s,
+        "tremor figure window {t0}-{t1} s"
+    );
     for (label, t, y) in &plots.tremor {
+        assert_eq!(t, &truth.1, "{label}: time axis");
         assert_eq!(t.len(), y.len(), "{label}");
         let ratio = rms(y) / reference;
         eprintln!(
