@@ -9,7 +9,7 @@
 
 use std::sync::OnceLock;
 use verification::fmu::FmuResults;
-use verification::report::Verdict;
+use verification::report::{Method, Verdict};
 use verification::{Plots, Progress, Register, Report, RunConfig, browser, evaluate, fmu_jobs, identification};
 
 fn root() -> std::path::PathBuf {
@@ -173,6 +173,42 @@ fn test_configuration_report() {
             ratio - 1.0
         );
         assert!((ratio - 1.0).abs() < 1e-5, "{a}: PSD band RMS {ratio} of the figure");
+    }
+    // The Table I figure (not in the snapshots) has one bar group per variance cell and axis:
+    // the printed value and the report's covariance and Monte Carlo figures of that cell, to
+    // their six-digit rounding (a mutant that plotted the std cells instead survived).
+    let close = |a: f64, b: f64| ((a - b) / b).abs() < 5e-6;
+    let covs: Vec<_> = one
+        .figures
+        .iter()
+        .filter(|f| f.id.starts_with("t1.var.") && f.method == Method::Covariance)
+        .collect();
+    assert_eq!(plots.table1.len(), covs.len(), "Table I figure rows");
+    for (label, paper, cv, mc, lo, hi) in &plots.table1 {
+        let q = label.replacen(" var ", " variance of ", 1);
+        let of = |m: Method| {
+            let f: Vec<_> = one
+                .figures
+                .iter()
+                .filter(|f| f.id.starts_with("t1.var.") && f.quantity == q && f.method == m)
+                .collect();
+            assert_eq!(f.len(), 1, "{label}: {m:?} figures {f:?}");
+            f[0]
+        };
+        let (c, m) = (of(Method::Covariance), of(Method::MonteCarlo));
+        let p = one
+            .figures
+            .iter()
+            .find(|f| f.requirement == c.requirement && f.method == Method::Paper)
+            .expect("printed value");
+        let ci = m.ci95.expect("Monte Carlo interval");
+        assert!(
+            close(*cv, c.value) && close(*mc, m.value) && close(*lo, ci[0]) && close(*hi, ci[1]),
+            "{label}: plotted {cv} / {mc} [{lo}, {hi}], figures {} / {} {ci:?}",
+            c.value,
+            m.value
+        );
+        assert_eq!(*paper, p.value, "{label}: printed value");
     }
     let r = one.redacted();
     insta::assert_snapshot!("report_test_config_json", r.to_json());
