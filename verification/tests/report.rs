@@ -147,11 +147,14 @@ fn test_configuration_report() {
     // (edges included, as `signal::band_power`) gives the R-RES-E2E figure of the same runs,
     // which is that band power of the mean PSD: equal up to the figure's rounding to six
     // significant digits (5e-6 relative at most; measured 5e-7).
-    for a in ["x", "y", "z"] {
+    // Its curves: the 6A tip on every axis, the 3G-3A tip on X_B for comparison.
+    let labels: Vec<&str> = plots.psd.iter().map(|s| s.0.as_str()).collect();
+    assert_eq!(labels, ["6A tip x", "6A tip y", "6A tip z", "3G-3A tip x"]);
+    for (design, a) in [("6A", "x"), ("6A", "y"), ("6A", "z"), ("3G-3A", "x")] {
         let (_, f, p) = plots
             .psd
             .iter()
-            .find(|s| s.0 == format!("6A tip {a}"))
+            .find(|s| s.0 == format!("{design} tip {a}"))
             .expect("PSD curve");
         let df = f[1] - f[0];
         let band: f64 = f
@@ -163,16 +166,19 @@ fn test_configuration_report() {
         let fig = one
             .figures
             .iter()
-            .find(|g| g.id == format!("res.e2e.6a.band_rms_{a}"))
+            .find(|g| g.id == format!("res.e2e.{}.band_rms_{a}", design.replace('-', "").to_lowercase()))
             .expect("R-RES-E2E figure");
         let ratio = band.sqrt() / fig.value;
         eprintln!(
-            "PSD figure {a}: 8-12 Hz {:.4} um against the figure's {:.4} um ({:.3e})",
+            "PSD figure {design} {a}: 8-12 Hz {:.4} um against the figure's {:.4} um ({:.3e})",
             band.sqrt(),
             fig.value,
             ratio - 1.0
         );
-        assert!((ratio - 1.0).abs() < 1e-5, "{a}: PSD band RMS {ratio} of the figure");
+        assert!(
+            (ratio - 1.0).abs() < 1e-5,
+            "{design} {a}: PSD band RMS {ratio} of the figure"
+        );
     }
     // The Table I figure (not in the snapshots) has one bar group per variance cell and axis:
     // the printed value and the report's covariance and Monte Carlo figures of that cell, to
