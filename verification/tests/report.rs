@@ -123,7 +123,7 @@ fn test_configuration_report() {
         "band-passed truth RMS {reference} um"
     );
     // Every curve is on the truth's time axis, a window after the start-up transient that the
-    // analysis discards (two mutants that moved the native window to t = 0 survived).
+    // analysis discards (mutants that moved the native window to t = 0 or 1e4 s survived).
     let cfg = RunConfig::test();
     let (t0, t1) = (truth.1[0], truth.1[truth.1.len() - 1]);
     assert!(
@@ -184,12 +184,12 @@ fn test_configuration_report() {
     // the printed value and the report's covariance and Monte Carlo figures of that cell, to
     // their six-digit rounding (a mutant that plotted the std cells instead survived).
     let close = |a: f64, b: f64| ((a - b) / b).abs() < 5e-6;
-    let covs: Vec<_> = one
+    let cells = one
         .figures
         .iter()
         .filter(|f| f.id.starts_with("t1.var.") && f.method == Method::Covariance)
-        .collect();
-    assert_eq!(plots.table1.len(), covs.len(), "Table I figure rows");
+        .count();
+    assert_eq!(plots.table1.len(), cells, "Table I figure rows");
     for (label, paper, cv, mc, lo, hi) in &plots.table1 {
         let q = label.replacen(" var ", " variance of ", 1);
         let of = |m: Method| {

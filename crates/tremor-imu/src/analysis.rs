@@ -475,8 +475,8 @@ mod tests {
     /// estimator itself: a noise-free spin at 1 rad/s about X_B and about a general axis, the
     /// open-loop compensated estimator started 1e-9 rad/s off on each axis. The error grows
     /// as `exp(rate t)` once the fastest mode dominates: fitted from 1.0 s to 1.5 s (error
-    /// 2e-5 to 2e-4 rad/s, still linear), within 0.1 %. What separates the two: the implicit trapezoid's `(rate T)^2 /
-    /// 12` (6e-6) and the slower modes' remainder (measured about X_B: 2.5 % from 0.2 s to
+    /// 2e-5 to 2e-4 rad/s, still linear), within 0.1 %. What separates the two: the implicit
+    /// trapezoid's `(rate T)^2 / 12` (6e-6) and the slower modes' remainder (measured about X_B: 2.5 % from 0.2 s to
     /// 0.6 s, 6e-4 from 0.6 s to 1.0 s, 1e-5 after; 3e-4 after 1 s on the general axis). At
     /// rest there is no feedback: zero.
     #[test]
