@@ -284,3 +284,54 @@ fn performance_page_matches_the_bench_summary() {
         wrong.join("\n")
     );
 }
+
+/// The README is a user's guide: at most this many lines, the figures in the report and docs/.
+const README_MAX_LINES: usize = 300;
+
+#[test]
+fn readme_is_a_guide_of_at_most_300_lines() {
+    let n = read("README.md").lines().count();
+    assert!(n <= README_MAX_LINES, "README.md has {n} lines, more than {README_MAX_LINES}");
+}
+
+/// The position of a work-history reference ("issue 13", "issue #13", "issues 12") in `text`.
+fn issue_number(text: &str) -> Option<usize> {
+    let lower = text.to_ascii_lowercase();
+    lower.match_indices("issue").find_map(|(i, _)| {
+        let rest = lower[i + 5..].strip_prefix('s').unwrap_or(&lower[i + 5..]);
+        let rest = rest.strip_prefix(' ')?;
+        let rest = rest.strip_prefix('#').unwrap_or(rest);
+        rest.starts_with(|c: char| c.is_ascii_digit()).then_some(i)
+    })
+}
+
+#[test]
+fn issue_numbers_are_found() {
+    assert_eq!(issue_number("see issue 13, parts 1"), Some(4));
+    assert_eq!(issue_number("Issues #7 and 8"), Some(0));
+    assert_eq!(issue_number("no issue here, 13 tests"), None);
+    assert_eq!(issue_number("a GitHub issue: fmpy#123"), None);
+}
+
+/// Code and docs speak of the product (requirement ids, modules), not of the work's history:
+/// no "issue N" in the README, docs/, or any tracked source, script or register file.
+#[test]
+fn no_issue_numbers_in_code_or_docs() {
+    let out = std::process::Command::new("git")
+        .args(["ls-files", "*.rs", "*.md", "*.py", "*.toml", "*.html"])
+        .current_dir(root())
+        .output()
+        .expect("git runs");
+    let files = String::from_utf8(out.stdout).expect("utf-8 file names");
+    let mut found = Vec::new();
+    // This file holds the examples the finder is tested on.
+    for f in files.lines().filter(|f| *f != "crates/xtask/tests/docs.rs") {
+        let Ok(text) = std::fs::read_to_string(root().join(f)) else { continue };
+        for (n, line) in text.lines().enumerate() {
+            if issue_number(line).is_some() {
+                found.push(format!("{f}:{}: {}", n + 1, line.trim()));
+            }
+        }
+    }
+    assert!(found.is_empty(), "work-history references:\n{}", found.join("\n"));
+}
