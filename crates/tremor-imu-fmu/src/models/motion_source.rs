@@ -203,6 +203,62 @@ fn new() -> (Vec<Variable>, MotionSource) {
         "Low-pass corner of the tremor band-pass applied to the true tip displacement (set it to \
          the estimator's estimator.band_pass.lowpass)",
     );
+    let Outputs {
+        acceleration,
+        attitude,
+        angular_velocity,
+        angular_acceleration,
+        tip_displacement,
+        tremor_tip_displacement,
+        tip_tremor,
+    } = outputs(&mut b);
+    let vrs = Vrs {
+        sample_period,
+        scenario,
+        seed,
+        tremor_scale,
+        voluntary_scale,
+        translation_amplitude,
+        rotation_amplitude,
+        sine_frequency,
+        chirp_start,
+        chirp_end,
+        chirp_duration,
+        tip_distance,
+        highpass,
+        lowpass,
+        acceleration,
+        attitude,
+        angular_velocity,
+        angular_acceleration,
+        tip_displacement,
+        tremor_tip_displacement,
+        tip_tremor,
+        extra: extra::declare(&mut b),
+    };
+    (
+        b.finish(),
+        MotionSource {
+            vrs,
+            run: None,
+            resource_dir: None,
+        },
+    )
+}
+
+/// The value references of the motion outputs.
+struct Outputs {
+    acceleration: [usize; 3],
+    attitude: [usize; 4],
+    angular_velocity: [usize; 3],
+    angular_acceleration: [usize; 3],
+    tip_displacement: [usize; 3],
+    tremor_tip_displacement: [usize; 3],
+    tip_tremor: [usize; 3],
+}
+
+/// Declare the motion outputs (after the parameters: their value references follow them).
+fn outputs(b: &mut TableBuilder) -> Outputs {
     let z = [0.0; 3];
     let acceleration = b.vec3(
         "body.acceleration_w",
@@ -261,21 +317,7 @@ fn new() -> (Vec<Variable>, MotionSource) {
              a tremor canceller against it){HOLD}"
         ),
     );
-    let vrs = Vrs {
-        sample_period,
-        scenario,
-        seed,
-        tremor_scale,
-        voluntary_scale,
-        translation_amplitude,
-        rotation_amplitude,
-        sine_frequency,
-        chirp_start,
-        chirp_end,
-        chirp_duration,
-        tip_distance,
-        highpass,
-        lowpass,
+    Outputs {
         acceleration,
         attitude,
         angular_velocity,
@@ -283,16 +325,7 @@ fn new() -> (Vec<Variable>, MotionSource) {
         tip_displacement,
         tremor_tip_displacement,
         tip_tremor,
-        extra: extra::declare(&mut b),
-    };
-    (
-        b.finish(),
-        MotionSource {
-            vrs,
-            run: None,
-            resource_dir: None,
-        },
-    )
+    }
 }
 
 /// A phase uniform in [0, 2 pi) (53 random bits) from the SplitMix64 stream of a seed

@@ -324,91 +324,96 @@ fn bad_calls_return_an_error_with_a_message_and_leave_the_instance_usable() {
         assert_logged("is not finite");
         assert_eq!(i.reals(&[v(first_input)]), vec![0.25]);
 
-        // Null pointers.
-        let vr0 = [v(first_input)];
-        let null_status = unsafe {
-            match &fmu.b {
-                Binding::V2(_, b) => b.fmi2GetReal(i.ptr, vr0.as_ptr(), 1, std::ptr::null_mut()),
-                Binding::V3(_, b) => b.fmi3GetFloat64(i.ptr, std::ptr::null(), 1, std::ptr::null_mut(), 1),
-            }
-        };
-        assert_eq!(null_status, ERROR);
-        assert_logged("null pointer");
-        let null_instance = unsafe {
-            match &fmu.b {
-                Binding::V2(_, b) => b.fmi2DoStep(std::ptr::null_mut(), 0.0, 1e-3, 0),
-                Binding::V3(_, b) => b.fmi3Terminate(std::ptr::null_mut()),
-            }
-        };
-        assert_eq!(null_instance, ERROR);
-        if let Binding::V3(_, b) = &fmu.b {
-            // Wrong nValues, null output arguments of fmi3DoStep, types without variables.
-            let mut out = [0.0; 2];
-            let s = unsafe { b.fmi3GetFloat64(i.ptr, vr0.as_ptr(), 1, out.as_mut_ptr(), 2) };
-            assert_eq!(s, ERROR);
-            assert_logged("nValues = 2");
-            let mut e = false;
-            let s = unsafe { b.fmi3DoStep(i.ptr, 0.0, 1e-3, true, &mut e, &mut e, &mut e, std::ptr::null_mut()) };
-            assert_eq!(s, ERROR);
-            assert_logged("lastSuccessfulTime is a null pointer");
-            let mut x = [0i32; 1];
-            assert_eq!(
-                unsafe { b.fmi3GetInt32(i.ptr, vr0.as_ptr(), 1, x.as_mut_ptr(), 1) },
-                ERROR
-            );
-            assert_logged("not Int32");
-            assert_eq!(
-                unsafe { b.fmi3GetInt32(i.ptr, std::ptr::null(), 0, x.as_mut_ptr(), 0) },
-                OK
-            );
-            assert_eq!(
-                unsafe { b.fmi3GetClock(i.ptr, std::ptr::null(), 0, std::ptr::null_mut()) },
-                OK
-            );
-            let mut c = [false];
-            assert_eq!(unsafe { b.fmi3GetClock(i.ptr, vr0.as_ptr(), 1, c.as_mut_ptr()) }, ERROR);
-            assert_logged("not a clock");
-            assert_eq!(unsafe { b.fmi3EnterConfigurationMode(i.ptr) }, ERROR);
-            assert_logged("structural parameters");
-            assert_eq!(
-                unsafe { b.fmi3UpdateDiscreteStates(i.ptr, &mut e, &mut e, &mut e, &mut e, &mut e, &mut 0.0) },
-                ERROR
-            );
-            assert_logged("Illegal call sequence");
-            assert_eq!(unsafe { b.fmi3EnterContinuousTimeMode(i.ptr) }, ERROR);
-            assert_logged("Model Exchange");
-        }
-        if let Binding::V2(_, b) = &fmu.b {
-            assert_eq!(unsafe { b.fmi2CancelStep(i.ptr) }, ERROR);
-            assert_logged("no step to cancel");
-            let mut d = [0.0];
-            let s = unsafe {
-                b.fmi2GetDirectionalDerivative(i.ptr, vr0.as_ptr(), 1, vr0.as_ptr(), 1, d.as_ptr(), d.as_mut_ptr())
-            };
-            assert_eq!(s, ERROR);
-            assert_logged("not supported");
-            let s = unsafe { b.fmi2GetRealOutputDerivatives(i.ptr, vr0.as_ptr(), 1, [1].as_ptr(), d.as_mut_ptr()) };
-            assert_eq!(s, ERROR);
-            assert_logged("maxOutputDerivativeOrder = 0");
-            let mut st = 0;
-            assert_eq!(
-                unsafe { b.fmi2GetStatus(i.ptr, fmi_sys::fmi2::fmi2StatusKind_fmi2DoStepStatus, &mut st) },
-                DISCARD
-            );
-            let mut t = -1.0;
-            assert_eq!(
-                unsafe { b.fmi2GetRealStatus(i.ptr, fmi_sys::fmi2::fmi2StatusKind_fmi2LastSuccessfulTime, &mut t) },
-                OK
-            );
-            assert_eq!(t, 0.0);
-            assert_eq!(unsafe { b.fmi2EnterEventMode(i.ptr) }, ERROR);
-            assert_logged("Model Exchange");
-        }
+        null_pointers_and_unsupported_calls(fmu, &i, v(first_input));
 
         // After all that the instance still steps normally.
         assert_eq!(i.do_step(0.0, 1e-3), OK, "{:?}", take_log());
         assert_eq!(i.do_step(1e-3, 0.5e-3), OK);
     });
+}
+
+/// The null-pointer, wrong-count and unsupported calls of `i` (an instance of `fmu` in Step
+/// Mode): each is an error with its message, or the status the standard gives.
+fn null_pointers_and_unsupported_calls(fmu: &Fmu, i: &Inst, first_input: u32) {
+    let vr0 = [first_input];
+    let null_status = unsafe {
+        match &fmu.b {
+            Binding::V2(_, b) => b.fmi2GetReal(i.ptr, vr0.as_ptr(), 1, std::ptr::null_mut()),
+            Binding::V3(_, b) => b.fmi3GetFloat64(i.ptr, std::ptr::null(), 1, std::ptr::null_mut(), 1),
+        }
+    };
+    assert_eq!(null_status, ERROR);
+    assert_logged("null pointer");
+    let null_instance = unsafe {
+        match &fmu.b {
+            Binding::V2(_, b) => b.fmi2DoStep(std::ptr::null_mut(), 0.0, 1e-3, 0),
+            Binding::V3(_, b) => b.fmi3Terminate(std::ptr::null_mut()),
+        }
+    };
+    assert_eq!(null_instance, ERROR);
+    if let Binding::V3(_, b) = &fmu.b {
+        // Wrong nValues, null output arguments of fmi3DoStep, types without variables.
+        let mut out = [0.0; 2];
+        let s = unsafe { b.fmi3GetFloat64(i.ptr, vr0.as_ptr(), 1, out.as_mut_ptr(), 2) };
+        assert_eq!(s, ERROR);
+        assert_logged("nValues = 2");
+        let mut e = false;
+        let s = unsafe { b.fmi3DoStep(i.ptr, 0.0, 1e-3, true, &mut e, &mut e, &mut e, std::ptr::null_mut()) };
+        assert_eq!(s, ERROR);
+        assert_logged("lastSuccessfulTime is a null pointer");
+        let mut x = [0i32; 1];
+        assert_eq!(
+            unsafe { b.fmi3GetInt32(i.ptr, vr0.as_ptr(), 1, x.as_mut_ptr(), 1) },
+            ERROR
+        );
+        assert_logged("not Int32");
+        assert_eq!(
+            unsafe { b.fmi3GetInt32(i.ptr, std::ptr::null(), 0, x.as_mut_ptr(), 0) },
+            OK
+        );
+        assert_eq!(
+            unsafe { b.fmi3GetClock(i.ptr, std::ptr::null(), 0, std::ptr::null_mut()) },
+            OK
+        );
+        let mut c = [false];
+        assert_eq!(unsafe { b.fmi3GetClock(i.ptr, vr0.as_ptr(), 1, c.as_mut_ptr()) }, ERROR);
+        assert_logged("not a clock");
+        assert_eq!(unsafe { b.fmi3EnterConfigurationMode(i.ptr) }, ERROR);
+        assert_logged("structural parameters");
+        assert_eq!(
+            unsafe { b.fmi3UpdateDiscreteStates(i.ptr, &mut e, &mut e, &mut e, &mut e, &mut e, &mut 0.0) },
+            ERROR
+        );
+        assert_logged("Illegal call sequence");
+        assert_eq!(unsafe { b.fmi3EnterContinuousTimeMode(i.ptr) }, ERROR);
+        assert_logged("Model Exchange");
+    }
+    if let Binding::V2(_, b) = &fmu.b {
+        assert_eq!(unsafe { b.fmi2CancelStep(i.ptr) }, ERROR);
+        assert_logged("no step to cancel");
+        let mut d = [0.0];
+        let s = unsafe {
+            b.fmi2GetDirectionalDerivative(i.ptr, vr0.as_ptr(), 1, vr0.as_ptr(), 1, d.as_ptr(), d.as_mut_ptr())
+        };
+        assert_eq!(s, ERROR);
+        assert_logged("not supported");
+        let s = unsafe { b.fmi2GetRealOutputDerivatives(i.ptr, vr0.as_ptr(), 1, [1].as_ptr(), d.as_mut_ptr()) };
+        assert_eq!(s, ERROR);
+        assert_logged("maxOutputDerivativeOrder = 0");
+        let mut st = 0;
+        assert_eq!(
+            unsafe { b.fmi2GetStatus(i.ptr, fmi_sys::fmi2::fmi2StatusKind_fmi2DoStepStatus, &mut st) },
+            DISCARD
+        );
+        let mut t = -1.0;
+        assert_eq!(
+            unsafe { b.fmi2GetRealStatus(i.ptr, fmi_sys::fmi2::fmi2StatusKind_fmi2LastSuccessfulTime, &mut t) },
+            OK
+        );
+        assert_eq!(t, 0.0);
+        assert_eq!(unsafe { b.fmi2EnterEventMode(i.ptr) }, ERROR);
+        assert_logged("Model Exchange");
+    }
 }
 
 /// FMPy's SSP master writes 0.0 into every connected input before the first step: TremorImu
