@@ -1,5 +1,6 @@
 //! Numerics shared by the design study ([`crate::design`]) and the verification crate: the
-//! SplitMix64 seed generator, Student-t quantiles and the band power of a record. Pure Rust
+//! SplitMix64 seed generator, Student-t quantiles, the band power of a record, and the dot
+//! product of the filters that run every sample ([`dot`]). Pure Rust
 //! (no system library), so that `cargo xtask` and the FMUs build with cargo alone.
 
 use rustfft::FftPlanner;
@@ -119,5 +120,51 @@ mod tests {
         // Unit variance at T = 1 ms: one-sided density 2e-3 /Hz, so 8e-3 over 4 Hz.
         let p = band_power(&x, 1e-3, 8.0, 12.0);
         assert!((p / 8e-3 - 1.0).abs() < 0.05, "{p}");
+    }
+}
+
+/// `sum_i a_i b_i` over the shorter of the two, in four partial sums (lane `i mod 4`) added as
+/// `(s0 + s1) + (s2 + s3)`, then the tail (`len mod 4` terms, in order). The four chains of
+/// additions are independent, so a long sum is not bound by the latency of one floating-point
+/// add (a 1001-tap filter: about four times faster than the sequential sum). The order is
+/// fixed in the source and Rust neither reassociates nor fuses floating-point operations, so
+/// the result is the same on every build, optimisation level and platform.
+#[inline]
+pub fn dot(a: &[f64], b: &[f64]) -> f64 {
+    let n = a.len().min(b.len());
+    let (a, b) = (&a[..n], &b[..n]);
+    let body = n - n % 4;
+    let mut s = [0.0f64; 4];
+    let mut i = 0;
+    while i < body {
+        s[0] += a[i] * b[i];
+        s[1] += a[i + 1] * b[i + 1];
+        s[2] += a[i + 2] * b[i + 2];
+        s[3] += a[i + 3] * b[i + 3];
+        i += 4;
+    }
+    let mut tail = 0.0;
+    for j in body..n {
+        tail += a[j] * b[j];
+    }
+    ((s[0] + s[1]) + (s[2] + s[3])) + tail
+}
+
+#[cfg(test)]
+mod dot_tests {
+    use super::dot;
+
+    /// The lanes and the tail are summed in the documented order, over the shorter length.
+    #[test]
+    fn dot_sums_four_lanes_then_the_tail() {
+        let a: Vec<f64> = (0..11).map(|k| 1.0 + k as f64 * 0.37).collect();
+        let b: Vec<f64> = (0..12).map(|k| (k as f64 * 0.9).sin()).collect();
+        let p: Vec<f64> = a.iter().zip(&b).map(|(x, y)| x * y).collect();
+        let lane = |l: usize| p[l] + p[l + 4];
+        let want = ((lane(0) + lane(1)) + (lane(2) + lane(3))) + (p[8] + p[9] + p[10]);
+        assert_eq!(dot(&a, &b).to_bits(), want.to_bits());
+        let seq: f64 = p.iter().sum();
+        assert!((dot(&a, &b) - seq).abs() < 1e-12 * seq.abs().max(1.0));
+        assert_eq!(dot(&[], &b), 0.0);
     }
 }

@@ -23,6 +23,7 @@
 
 use super::{Prediction, TremorError};
 use crate::filter::BandPass;
+use crate::numerics::dot;
 use nalgebra::{Complex, Vector3};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::{PI, TAU};
@@ -242,35 +243,43 @@ fn designs(c: &WienerConfig, t_s: f64, band: &BandPass, shift: usize, noisy: boo
 }
 
 /// Solve the symmetric Toeplitz system with first row `t` for `b` (Levinson's recursion,
-/// with Durbin's for the predictor `a`); `x`, `a`, `tmp` are workspaces of at least
-/// `t.len()`. Returns the final prediction-error power `e_n` of Durbin's recursion (the Schur
+/// with Durbin's for the predictor `a`); `x`, `a`, `rev` are workspaces of at least
+/// `t.len()` (`rev` holds `t` reversed, so that the recursion's sums over `t[k - i]` are dot
+/// products of ascending slices, [`dot`]). Returns the final prediction-error power `e_n` of Durbin's recursion (the Schur
 /// complement of the last row, at least the smallest eigenvalue of the matrix), `None` (x
 /// unusable) when `t` is not positive definite.
-fn levinson(t: &[f64], b: &[f64], x: &mut [f64], a: &mut [f64], tmp: &mut [f64]) -> Option<f64> {
+fn levinson(t: &[f64], b: &[f64], x: &mut [f64], a: &mut [f64], rev: &mut [f64]) -> Option<f64> {
     let n = t.len();
     if !(t[0] > 0.0) {
         return None;
     }
+    for (r, v) in rev[..n].iter_mut().zip(t.iter().rev()) {
+        *r = *v;
+    }
+    // t[k - i] for i = 0 .. k - 1 is rev[n - 1 - k + i].
+    let back = |k: usize| n - 1 - k..n - 1;
     let mut e = t[0];
     a[0] = 1.0;
     x[0] = b[0] / t[0];
     for k in 1..n {
-        let gamma: f64 = (0..k).map(|i| a[i] * t[k - i]).sum();
+        let gamma = dot(&a[..k], &rev[back(k)]);
         let kappa = -gamma / e;
+        // a_i + kappa a_(k-i) for i = 0 ..= k (a_k = 0), in place by pairs (i, k - i).
         a[k] = 0.0;
-        tmp[..=k].copy_from_slice(&a[..=k]);
-        for i in 0..=k {
-            a[i] += kappa * tmp[k - i];
+        for i in 0..=k / 2 {
+            let (lo, hi) = (a[i], a[k - i]);
+            a[i] = lo + kappa * hi;
+            a[k - i] = hi + kappa * lo;
         }
         e *= 1.0 - kappa * kappa;
         if !(e > 0.0) {
             return None;
         }
-        let eps: f64 = (0..k).map(|i| x[i] * t[k - i]).sum();
+        let eps = dot(&x[..k], &rev[back(k)]);
         let mu = (b[k] - eps) / e;
         x[k] = 0.0;
-        for i in 0..=k {
-            x[i] += mu * a[k - i];
+        for (xi, ak) in x[..=k].iter_mut().zip(a[..=k].iter().rev()) {
+            *xi += mu * ak;
         }
     }
     x[..n].iter().all(|v| v.is_finite()).then_some(e)
@@ -294,9 +303,13 @@ pub struct WienerState {
     pub weight: [[f64; 2]; 3],
 }
 
+/// Per axis. The input history runs backwards in memory and twice over: the sample `j` steps
+/// before the current one is `ring[pos + j]` for every `j < RING` (`pos = (-t) mod RING`,
+/// each sample written at `pos` and `pos + RING`), so that every filter over the history is a
+/// dot product of ascending slices.
 #[derive(Clone, Debug, PartialEq)]
 struct Axis {
-    ring: [f64; RING],
+    ring: [f64; 2 * RING],
     r: [f64; MAX_TAPS],
     c: [f64; MAX_TAPS],
     w: [f64; MAX_TAPS],
@@ -358,7 +371,7 @@ impl Wiener {
             }
         }
         let axis = Axis {
-            ring: [0.0; RING],
+            ring: [0.0; 2 * RING],
             r: [0.0; MAX_TAPS],
             c: [0.0; MAX_TAPS],
             w: [0.0; MAX_TAPS],
@@ -395,7 +408,8 @@ impl Wiener {
         let n = self.n;
         WienerState {
             samples: self.samples,
-            ring: a(&|x| x.ring.to_vec()),
+            // The ring by absolute index `t mod RING`: `ring[(RING - i) mod RING]` in memory.
+            ring: a(&|x| (0..RING).map(|i| x.ring[(RING - i) % RING]).collect()),
             autocorrelation: a(&|x| x.r[..n].to_vec()),
             cross_correlation: a(&|x| x.c[..n].to_vec()),
             taps: a(&|x| x.w[..n].to_vec()),
@@ -418,7 +432,10 @@ impl Wiener {
             if !ok {
                 return None;
             }
-            ax.ring.copy_from_slice(&s.ring[k]);
+            for (i, v) in s.ring[k].iter().enumerate() {
+                let p = (RING - i) % RING;
+                (ax.ring[p], ax.ring[p + RING]) = (*v, *v);
+            }
             ax.r[..n].copy_from_slice(&s.autocorrelation[k]);
             ax.c[..n].copy_from_slice(&s.cross_correlation[k]);
             ax.w[..n].copy_from_slice(&s.taps[k]);
@@ -444,7 +461,7 @@ impl Wiener {
     /// stay when none passes.
     fn redesign(&mut self, k: usize) {
         let n = self.n;
-        let [t, b, a, tmp] = &mut self.work;
+        let [t, b, a, rev] = &mut self.work;
         let ax = &mut self.axes[k];
         let [wr, wc] = ax.weight;
         if !(wr > 0.0 && wc > 0.0) {
@@ -459,7 +476,7 @@ impl Wiener {
         let mut loading = self.loading;
         for _ in 0..=LOADING_RETRIES {
             t[0] = r0 * (1.0 + loading);
-            match levinson(&t[..n], &b[..n], &mut x, a, tmp) {
+            match levinson(&t[..n], &b[..n], &mut x, a, rev) {
                 Some(e) if e >= loading * r0 => {
                     ax.w[..n].copy_from_slice(&x[..n]);
                     return;
@@ -473,31 +490,33 @@ impl Wiener {
     /// into its history but not into its correlations.
     pub(crate) fn step(&mut self, y: &Vector3<f64>, valid: [bool; 3]) -> Prediction {
         let (n, d, m) = (self.n, self.d, self.m);
-        let t = self.samples as usize;
-        let at = |j: usize| (t + RING - j) % RING;
+        let pos = (RING - self.samples as usize % RING) % RING;
         let update = self.samples.is_multiple_of(self.stride);
         let (lambda, lo) = (self.lambda, self.lambda_out);
         let mut out = Prediction::default();
         for k in 0..3 {
             let ax = &mut self.axes[k];
-            ax.ring[at(0)] = y[k];
+            (ax.ring[pos], ax.ring[pos + RING]) = (y[k], y[k]);
+            let hist = &ax.ring[pos..pos + RING];
             if valid[k] && update {
-                let z: f64 = (0..=2 * d).map(|j| self.g[j] * ax.ring[at(j)]).sum();
-                let y0 = ax.ring[at(0)];
+                let z = dot(&self.g[..=2 * d], hist);
+                let y0 = hist[0];
                 ax.weight[0] = lambda * ax.weight[0] + (1.0 - lambda);
                 // The target reaches back 2D + 1 samples: no cross-correlation before that.
                 let full = self.samples as usize >= 2 * d + m + n;
                 if full {
                     ax.weight[1] = lambda * ax.weight[1] + (1.0 - lambda);
                 }
-                for i in 0..n {
-                    ax.r[i] = lambda * ax.r[i] + (1.0 - lambda) * y0 * ax.ring[at(i)];
-                    if full {
-                        ax.c[i] = lambda * ax.c[i] + (1.0 - lambda) * ax.ring[at(d + m + i)] * z;
+                for (r, h) in ax.r[..n].iter_mut().zip(hist) {
+                    *r = lambda * *r + (1.0 - lambda) * y0 * h;
+                }
+                if full {
+                    for (c, h) in ax.c[..n].iter_mut().zip(&hist[d + m..]) {
+                        *c = lambda * *c + (1.0 - lambda) * h * z;
                     }
                 }
             }
-            let xhat: f64 = (0..n).map(|i| ax.w[i] * ax.ring[at(i)]).sum();
+            let xhat = dot(&ax.w[..n], hist);
             let prev = ax.out[0];
             ax.out.copy_within(0..MAX_LEAD_SAMPLES, 1);
             ax.out[0] = xhat;
@@ -544,8 +563,8 @@ mod tests {
         let b: Vec<f64> = (0..n).map(|k| (k as f64 * 0.7).sin()).collect();
         let m = nalgebra::DMatrix::from_fn(n, n, |i, j| t[i.abs_diff(j)]);
         let want = m.clone().lu().solve(&nalgebra::DVector::from_vec(b.clone())).unwrap();
-        let (mut x, mut a, mut tmp) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
-        assert!(levinson(&t, &b, &mut x, &mut a, &mut tmp).is_some());
+        let (mut x, mut a, mut rev) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+        assert!(levinson(&t, &b, &mut x, &mut a, &mut rev).is_some());
         for i in 0..n {
             assert!(
                 (x[i] - want[i]).abs() < 1e-9 * want.amax(),
@@ -555,6 +574,6 @@ mod tests {
             );
         }
         let bad = [1.0, 2.0, 0.0];
-        assert!(levinson(&bad, &[1.0; 3], &mut x, &mut a, &mut tmp).is_none());
+        assert!(levinson(&bad, &[1.0; 3], &mut x, &mut a, &mut rev).is_none());
     }
 }
