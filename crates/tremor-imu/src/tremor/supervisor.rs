@@ -25,6 +25,7 @@
 //! J. Makhoul, "Linear prediction: a tutorial review", Proc. IEEE 63(4), 1975).
 
 use super::TremorError;
+use super::memo::Memo;
 use crate::filter::{BandPass, BandPassConfig, BandPassState};
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
@@ -35,6 +36,25 @@ pub const MAX_HORIZON: usize = 64;
 /// How many times [`SupervisorConfig::guard_ratio`] the fast error ratio may reach before the
 /// gain is cut at once rather than faded.
 pub const GUARD_CUT: f64 = 10.0;
+
+/// The memo of [`unit_noise_power`].
+pub(super) static UNIT_NOISE: Memo<f64> = Memo::new();
+
+/// `int S_n(f) |B(f)|^4 df` for a unit density at 10 Hz: the noise model's power through `B`,
+/// one in-band band-pass (two in cascade); `S_n` the estimator's in-band floor
+/// ([`super::noise_shape`]), `h` the estimator's band-pass. Memoised ([`super::memo`]): 22,500
+/// points, milliseconds at every construction otherwise.
+fn unit_noise_power(h: &BandPass, band: &BandPass, t_s: f64) -> f64 {
+    UNIT_NOISE.get(format!("{h:?}|{band:?}|{t_s:?}"), || {
+        let df = 0.02;
+        (1..(0.45 / t_s / df) as usize)
+            .map(|i| {
+                let f = i as f64 * df;
+                super::noise_shape(h, t_s, f) * band.response(f, t_s).norm_sqr().powi(2) * df
+            })
+            .sum()
+    })
+}
 
 /// Parameters of a [`Supervisor`].
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -192,14 +212,7 @@ impl Supervisor {
             t_s,
         );
         let samples = |s: f64| (s / t_s).round() as u64;
-        // int S_n(f) |B(f)|^4 df, B one in-band band-pass (two in cascade).
-        let df = 0.02;
-        let unit: f64 = (1..(0.45 / t_s / df) as usize)
-            .map(|i| {
-                let f = i as f64 * df;
-                super::noise_shape(&h, t_s, f) * band.response(f, t_s).norm_sqr().powi(2) * df
-            })
-            .sum();
+        let unit = unit_noise_power(&h, &band, t_s);
         let ramp = if config.enabled { 0.0 } else { 1.0 };
         Ok(Supervisor {
             config: *config,

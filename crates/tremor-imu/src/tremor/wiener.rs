@@ -21,13 +21,14 @@
 //! Deviation: the lead is rounded to whole samples (at most half a sample, 1.8 deg at 10 Hz at
 //! 1 kHz).
 
+use super::memo::Memo;
 use super::{Prediction, TremorError};
 use crate::filter::BandPass;
 use crate::numerics::dot;
 use nalgebra::{Complex, Vector3};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::{PI, TAU};
-use std::sync::{Arc, Mutex};
+use std::sync::Arc;
 
 /// Largest number of taps `N`.
 pub const MAX_TAPS: usize = 256;
@@ -190,56 +191,27 @@ fn noise_correlation(g: &[f64], n: usize, shift: usize, t_s: f64, band: &BandPas
     out
 }
 
-/// Distinct parameter sets whose designs [`designs`] keeps.
-const DESIGN_CACHE_ENTRIES: usize = 16;
-
 /// A predictor's designs: the target filter `G` and the unit noise correlation.
 type Design = Arc<(Vec<f64>, Vec<f64>)>;
 
 /// The memo of [`designs`].
-static DESIGN_CACHE: Mutex<Vec<(String, Design)>> = Mutex::new(Vec::new());
-
-/// Drop every memoised design and the memo's own buffer: for a shared library about to be
-/// unloaded (its statics go with it, so what they hold would be lost memory). Predictors
-/// already built keep their designs (shared, reference-counted); later constructions design
-/// anew.
-pub fn release_designs() {
-    let old = std::mem::take(&mut *DESIGN_CACHE.lock().unwrap_or_else(|e| e.into_inner()));
-    drop(old);
-}
+pub(super) static DESIGNS: Memo<Design> = Memo::new();
 
 /// The target filter `G` ([`target_filter`]) and, when `noisy`, the unit noise correlation
 /// ([`noise_correlation`]) of a predictor, memoised per process by their inputs: together they
 /// cost tens of milliseconds, and every instance built with the same parameters (an FMU
 /// instantiated again and again, an ensemble) needs the same ones. The values are those the two
-/// functions return; the cache holds at most [`DESIGN_CACHE_ENTRIES`] parameter sets, the
-/// oldest dropped first. Only construction touches it, never a step.
+/// functions return ([`super::memo`]).
 fn designs(c: &WienerConfig, t_s: f64, band: &BandPass, shift: usize, noisy: bool) -> Design {
-    // Debug prints every f64 in its shortest round-trip form: equal keys, equal inputs.
-    let key = format!("{c:?}|{t_s:?}|{band:?}|{shift}|{noisy}");
-    let cache = &DESIGN_CACHE;
-    let hit = cache
-        .lock()
-        .unwrap_or_else(|e| e.into_inner())
-        .iter()
-        .find(|(k, _)| *k == key)
-        .map(|(_, d)| d.clone());
-    if let Some(d) = hit {
-        return d;
-    }
-    let g = target_filter(c, t_s, band);
-    let unit = if noisy {
-        noise_correlation(&g, c.taps, shift, t_s, band)
-    } else {
-        Vec::new()
-    };
-    let d = Arc::new((g, unit));
-    let mut cache = cache.lock().unwrap_or_else(|e| e.into_inner());
-    if cache.len() >= DESIGN_CACHE_ENTRIES {
-        cache.remove(0);
-    }
-    cache.push((key, d.clone()));
-    d
+    DESIGNS.get(format!("{c:?}|{t_s:?}|{band:?}|{shift}|{noisy}"), || {
+        let g = target_filter(c, t_s, band);
+        let unit = if noisy {
+            noise_correlation(&g, c.taps, shift, t_s, band)
+        } else {
+            Vec::new()
+        };
+        Arc::new((g, unit))
+    })
 }
 
 /// Solve the symmetric Toeplitz system with first row `t` for `b` (Levinson's recursion,
