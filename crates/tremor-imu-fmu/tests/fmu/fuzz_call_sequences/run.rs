@@ -117,7 +117,7 @@ impl Case {
                 let Some(k) = self.pick(i) else { return Ok(()) };
                 self.misc(k, w)?;
             }
-            Op::Advance(i, h) => self.advance(op, i, h)?,
+            Op::Advance(i, h) => self.advance(i, h)?,
         }
         Ok(())
     }
@@ -538,7 +538,7 @@ impl Case {
     }
 
     /// [`Op::Advance`].
-    fn advance(&mut self, op: &Op, i: u8, h: u8) -> Result<(), TestCaseError> {
+    fn advance(&mut self, i: u8, h: u8) -> Result<(), TestCaseError> {
         let Some(k) = self.pick(i) else { return Ok(()) };
         let l = &self.lives[k];
         let i = k as u8;
