@@ -185,7 +185,7 @@ pub fn run_all(cfg: &RunConfig, root: &Path, out: &Path, progress: &Progress) ->
     }
     // R-CANCEL through the estimator and manipulator FMUs (`fmu_cancel`); a failure to run
     // is a failed check, so R-CANCEL is not evaluated.
-    if let Err(e) = crate::requirements::cancel::fmu::run(root, fmpy.is_ok().then_some(out), &mut r) {
+    if let Err(e) = crate::requirements::cancel::fmu::run(cfg, root, fmpy.is_ok().then_some(out), &mut r) {
         r.checks.push(FmuCheck {
             id: "chk.fmu.cancel.ran".into(),
             requirement: "R-CANCEL".into(),

@@ -23,6 +23,29 @@ pub struct FmuResults {
     /// The bias cases through the TremorImuEstimator FMUs (R-BIAS-REST, R-BIAS-MOTION).
     #[serde(default)]
     pub bias: FmuBias,
+    /// R-CANCEL's ensemble members through the TremorImuEstimator and Manipulator FMUs.
+    #[serde(default)]
+    pub cancel_ensemble: Vec<FmuEnsembleMember>,
+}
+
+/// One member of R-CANCEL's stochastic ensemble through one FMI version's TremorImuEstimator
+/// and Manipulator, scored from the FMUs' outputs over the second half of the run.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct FmuEnsembleMember {
+    /// "fmi2" or "fmi3".
+    pub fmi: String,
+    /// The sensor preset's key (`requirements::cancel::chain::Sensor::key`).
+    pub sensor: String,
+    /// Index into the ensemble (`requirements::cancel::ensemble::ensemble`).
+    pub member: usize,
+    /// Attenuation of the tip's 6-16 Hz motion, dB.
+    pub attenuation_db: f64,
+    /// The causal bound of the run at the FMU chain's horizon, dB.
+    pub bound_db: f64,
+    /// Mean supervisor gain.
+    pub mean_gain: f64,
+    /// Whether FMPy ran the member too (its check is `chk.fmu.<fmi>.cancel.*.fmpy_agrees`).
+    pub fmpy: bool,
 }
 
 #[derive(Clone, Debug, Serialize, Deserialize)]

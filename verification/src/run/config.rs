@@ -37,6 +37,10 @@ pub struct RunConfig {
     pub cancel_ensemble_seeds: u64,
     /// Length of each ensemble run, s (scored over its second half).
     pub cancel_ensemble_duration_s: f64,
+    /// The families of R-CANCEL's ensemble (indices into
+    /// `requirements::cancel::ensemble::FAMILIES`) whose first seed runs through the FMUs, per
+    /// sensor preset.
+    pub cancel_ensemble_fmu_families: Vec<usize>,
     /// Samples of the FMU run at rest (FMU per-sample and end-to-end figures).
     pub fmu_rest_samples: usize,
     /// Whether the FMU part is run (needs the built FMUs of fmu/dist; runs them in-process with
@@ -67,6 +71,7 @@ impl RunConfig {
             soak_window_s: 600.0,
             cancel_ensemble_seeds: 32,
             cancel_ensemble_duration_s: 30.0,
+            cancel_ensemble_fmu_families: (0..9).collect(),
             fmu_rest_samples: 65_000,
             run_fmu: true,
             run_fmpy: true,
@@ -92,6 +97,7 @@ impl RunConfig {
             soak_window_s: 120.0,
             cancel_ensemble_seeds: 1,
             cancel_ensemble_duration_s: 20.0,
+            cancel_ensemble_fmu_families: vec![4],
             fmu_rest_samples: 25_000,
             run_fmu: true,
             run_fmpy: false,

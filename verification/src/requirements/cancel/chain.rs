@@ -95,6 +95,23 @@ impl Sensor {
         }
         c
     }
+
+    /// The index in [`Sensor::ALL`] of the preset whose key is a dot-separated component of
+    /// the figure id `id`.
+    pub fn position_in_id(id: &str) -> Option<usize> {
+        Self::ALL.iter().position(|s| id.split('.').any(|c| c == s.key()))
+    }
+
+    /// The scale of the canceller's input noise model for this preset, the estimator FMU's
+    /// `cancel.noise_scale`: 1, the in-band floor of the estimator's channel variances; 0 for the
+    /// noise-free sensor, whose readings carry none (the estimator's variances are then only
+    /// the fusion weights of [`Sensor::estimator`]).
+    pub fn canceller_noise_scale(self) -> f64 {
+        match self {
+            Sensor::Ideal => 0.0,
+            Sensor::Paper | Sensor::Adxl355 => 1.0,
+        }
+    }
 }
 
 /// What drives the canceller.
@@ -175,14 +192,18 @@ pub fn manipulator() -> ManipulatorConfig {
 
 /// The canceller of R-CANCEL with lead `lead_s`: what the estimator FMU ships
 /// (`CancellerConfig::product_default`, the supervised Wiener predictor), told the in-band
-/// noise floor of the run's estimator `est` (`cancel.noise_scale` 1; 0 for the noise-free
-/// sensor). The floor depends on the estimator's initial attitude, as the FMU's does.
+/// noise floor of the run's estimator `est` at 10 Hz times
+/// [`Sensor::canceller_noise_scale`], as the FMU's `cancel.noise_scale` scales it
+/// (`tremor-imu-fmu` `models::cancel::config`). The floor depends on the estimator's initial
+/// attitude, as the FMU's does.
 pub fn canceller_config(sensor: Sensor, est: &EstimatorConfig, lead_s: f64) -> CancellerConfig {
     let mut c = CancellerConfig::product_default(T_S, lead_s);
-    if sensor != Sensor::Ideal {
+    let scale = sensor.canceller_noise_scale();
+    if scale > 0.0 {
         c.noise_density_m2_per_hz = InbandModel::new(est, est.channel_noise_variance_mps2_sq)
             .expect("valid in-band model")
-            .psd_m2_per_hz(10.0);
+            .psd_m2_per_hz(10.0)
+            .map(|d| d * scale);
     }
     c
 }

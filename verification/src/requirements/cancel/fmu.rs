@@ -8,17 +8,25 @@
 //! manipulator's command hold, which the native chain has too. The native mirror is
 //! [`crate::requirements::cancel::chain::ChainConfig::fmu`]; the attenuation is computed from the FMU's actuator
 //! displacement with the same code as the native figure.
+//!
+//! The cases: the tonal scenario and the replayed recording per preset, the safety scenarios
+//! with the paper sensor, and members of R-CANCEL's stochastic ensemble per preset
+//! ([`crate::requirements::cancel::ensemble::fmu_members`]), each member scored from the FMUs'
+//! outputs (actuator, {B} tremor estimate, supervisor gain) as natively, its bound at the FMU
+//! chain's horizon ([`crate::requirements::cancel::ensemble::bound_ahead`]). The noise-free
+//! preset is `cancel.noise_scale` 0 ([`Sensor::canceller_noise_scale`]).
 
 use crate::fmu::fmi_crate::{self, Columns, Job};
 use crate::fmu::jobs::{built_fmus, compare, readings_columns, run_python};
-use crate::fmu::results::{FmuCheck, FmuFigure, FmuResults};
+use crate::fmu::results::{FmuCheck, FmuEnsembleMember, FmuFigure, FmuResults};
 use crate::requirements::cancel::chain::{self as cancel, ChainConfig, ChainOutput, Motion, Sensor};
-use crate::requirements::cancel::{replay, safe};
+use crate::requirements::cancel::{ensemble, replay, safe};
+use crate::run::config::RunConfig;
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 use rayon::prelude::*;
 use serde_json::{Value, json};
 use std::collections::BTreeMap;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use tremor_imu::Channel;
 use tremor_imu::estimator::EstimatorConfig;
 
@@ -45,8 +53,9 @@ pub(crate) fn vectors(c: &Columns, prefix: &str) -> Result<Vec<Vector3<f64>>, St
     Ok((0..x.len()).map(|k| Vector3::new(x[k], y[k], z[k])).collect())
 }
 
-/// Stage 1: the estimator FMU on the mirror's readings, with the mirror's initial state, lead
-/// and noise variances.
+/// Stage 1: the estimator FMU on the mirror's readings, with the mirror's initial state, lead,
+/// noise variances and the scale of the canceller's noise model
+/// ([`Sensor::canceller_noise_scale`]: `cancel.noise_scale` 0 expresses the noise-free sensor).
 pub(crate) fn estimator_job(fmu: &Path, sensor: Sensor, cfg: &ChainConfig, m: &ChainOutput) -> (Job, Columns) {
     let s0 = &m.body[0];
     // The truth's quaternion as it is: the FMU normalises it once, as the mirror's
@@ -77,6 +86,7 @@ pub(crate) fn estimator_job(fmu: &Path, sensor: Sensor, cfg: &ChainConfig, m: &C
         );
         sv.insert(format!("estimator.initial.velocity_w.{a}"), json!(s0.velocity_w_mps[k]));
     }
+    sv.insert("cancel.noise_scale".into(), json!(sensor.canceller_noise_scale()));
     let var = sensor.estimator().channel_noise_variance_mps2_sq;
     for (c, ch) in Channel::ALL.iter().enumerate() {
         sv.insert(format!("estimator.channel_noise_variance.{}", ch.name()), json!(var[c]));
@@ -150,86 +160,221 @@ pub(crate) fn manipulator_job(fmu: &Path, command: &Columns, m: &ChainOutput) ->
 /// The estimator FMU's default `screening.range`, m/s^2 (2 g).
 pub const SCREENING_RANGE_MPS2: f64 = 2.0 * tremor_imu::G0;
 
-/// The scenario key of R-CANCEL's tonal runs.
-const TONAL: &str = "tonal";
-/// The scenario key of R-CANCEL-REPLAY's runs.
-const REPLAY: &str = "replay";
+/// What a case of the FMU chain is judged on.
+#[derive(Clone, Copy)]
+enum Kind {
+    /// R-CANCEL's tonal scenario.
+    Tonal,
+    /// R-CANCEL-REPLAY's recording.
+    Replay,
+    /// An R-CANCEL-SAFE scenario: its key and motion.
+    Safe(&'static str, Motion<'static>),
+    /// Member `i` of R-CANCEL's stochastic ensemble ([`ensemble::ensemble`]).
+    Ensemble(usize),
+}
 
-/// The FMU cases: R-CANCEL's tonal scenario and R-CANCEL-REPLAY's recording with the paper
-/// sensor and the ADXL355, and the
-/// safety scenarios of R-CANCEL-SAFE's FMU part ([`safe::fmu_scenarios`]) with the paper sensor.
-fn cases() -> Vec<(Sensor, &'static str, Motion<'static>)> {
-    let mut v: Vec<(Sensor, &'static str, Motion<'static>)> = vec![
-        (Sensor::Paper, TONAL, &cancel::tremor_motion),
-        (Sensor::Adxl355, TONAL, &cancel::tremor_motion),
-        (Sensor::Paper, REPLAY, &replay::replay_motion),
-        (Sensor::Adxl355, REPLAY, &replay::replay_motion),
-    ];
-    v.extend(safe::fmu_scenarios().into_iter().map(|(k, m)| (Sensor::Paper, k, m)));
+/// One run of the FMU chain: the preset, what it is judged on, whether FMPy runs it too.
+#[derive(Clone, Copy)]
+struct Case {
+    sensor: Sensor,
+    kind: Kind,
+    fmpy: bool,
+}
+
+/// The FMU cases: R-CANCEL's tonal scenario and R-CANCEL-REPLAY's recording with every preset;
+/// the safety scenarios of R-CANCEL-SAFE's FMU part ([`safe::fmu_scenarios`]) with the paper
+/// sensor; R-CANCEL's ensemble members of `cfg.cancel_ensemble_fmu_families`
+/// ([`ensemble::fmu_members`]) with every preset, FMPy on those of [`ensemble::FMPY_FAMILY`]
+/// only.
+fn cases(cfg: &RunConfig) -> Vec<Case> {
+    let case = |sensor, kind, fmpy| Case { sensor, kind, fmpy };
+    let mut v: Vec<Case> = Vec::new();
+    for kind in [Kind::Tonal, Kind::Replay] {
+        v.extend(Sensor::ALL.iter().map(|&s| case(s, kind, true)));
+    }
+    v.extend(
+        safe::fmu_scenarios()
+            .into_iter()
+            .map(|(k, m)| case(Sensor::Paper, Kind::Safe(k, m), true)),
+    );
+    let ens = ensemble::ensemble(cfg.cancel_ensemble_seeds);
+    for s in Sensor::ALL {
+        for i in ensemble::fmu_members(cfg.cancel_ensemble_seeds, &cfg.cancel_ensemble_fmu_families) {
+            let m = ens.member(i).expect("member");
+            let fmpy = (m.q, m.centre_frequency_hz) == ensemble::FMPY_FAMILY;
+            v.push(case(s, Kind::Ensemble(i), fmpy));
+        }
+    }
     v
 }
 
-/// Run both stages for every case of [`cases`] on every built FMI version; push the
-/// figures and checks into `r`. `fmpy_out`: where FMPy's job files go (None: FMPy not run).
-pub fn run(root: &Path, fmpy_out: Option<&Path>, r: &mut FmuResults) -> Result<(), String> {
-    let ests = built_fmus(root, "TremorImuEstimator");
+impl Case {
+    /// The native mirror on the FMU schedule.
+    fn mirror(&self, cfg: &RunConfig) -> (ChainConfig, ChainOutput) {
+        let c = ChainConfig::fmu(self.sensor);
+        match self.kind {
+            Kind::Tonal => (c, cancel::run(&c, &cancel::tremor_motion)),
+            Kind::Replay => (c, cancel::run(&c, &replay::replay_motion)),
+            Kind::Safe(_, motion) => (c, cancel::run(&c, motion)),
+            Kind::Ensemble(i) => {
+                let base = ChainConfig {
+                    duration_s: cfg.cancel_ensemble_duration_s,
+                    ..c
+                };
+                let (_, c, o) = ensemble::member_run(&ensemble::ensemble(cfg.cancel_ensemble_seeds), i, &base);
+                (c, o)
+            }
+        }
+    }
+
+    /// The requirement, the key in the check ids and the description of the case.
+    fn ids(&self, cfg: &RunConfig) -> (&'static str, String, String) {
+        let (key, label) = (self.sensor.key(), self.sensor.label());
+        match self.kind {
+            Kind::Tonal => (REQ, key.to_string(), label.to_string()),
+            Kind::Replay => (
+                replay::ID,
+                format!("{key}.replay"),
+                format!("{label}, replayed recording"),
+            ),
+            Kind::Safe(k, _) => (safe::ID, format!("{key}.{k}"), format!("{label}, {k}")),
+            Kind::Ensemble(i) => {
+                let m = ensemble::ensemble(cfg.cancel_ensemble_seeds).member(i).expect("member");
+                (
+                    REQ,
+                    format!(
+                        "{key}.ensemble.{}",
+                        ensemble::member_key(m.seed, m.q, m.centre_frequency_hz)
+                    ),
+                    format!(
+                        "{label}, stochastic ensemble member seed {}, Q {}, {} Hz",
+                        m.seed, m.q, m.centre_frequency_hz
+                    ),
+                )
+            }
+        }
+    }
+}
+
+/// The FMU pairs of `root`: (FMI label, TremorImuEstimator, Manipulator).
+fn pairs(root: &Path) -> Vec<(String, PathBuf, PathBuf)> {
     let mans = built_fmus(root, "Manipulator");
-    let pairs: Vec<(String, &Path, &Path)> = ests
-        .iter()
-        .filter_map(|(l, e)| {
-            mans.iter()
-                .find(|(m, _)| m == l)
-                .map(|(_, m)| (l.clone(), e.as_path(), m.as_path()))
-        })
-        .collect();
+    built_fmus(root, "TremorImuEstimator")
+        .into_iter()
+        .filter_map(|(l, e)| mans.iter().find(|(m, _)| *m == l).map(|(_, m)| (l, e, m.clone())))
+        .collect()
+}
+
+/// Ensemble members per batch: the mirrors and FMU results of one batch are held at a time.
+const BATCH: usize = 9;
+
+/// Run both stages for every case of [`cases`] on every built FMI version, the scenarios in one
+/// batch, then the ensemble members in batches of [`BATCH`]; push the checks and figures into
+/// `r`. `fmpy_out`: where FMPy's job files go (None: FMPy not run).
+pub fn run(cfg: &RunConfig, root: &Path, fmpy_out: Option<&Path>, r: &mut FmuResults) -> Result<(), String> {
+    let pairs = pairs(root);
     if pairs.is_empty() {
         return Err("no TremorImuEstimator + Manipulator FMU pair in fmu/dist (run `cargo xtask fmu`)".into());
     }
-    let cases = cases();
-    let sensors: Vec<Sensor> = cases.iter().map(|c| c.0).collect();
-    let mirrors: Vec<(ChainConfig, ChainOutput)> = cases
-        .par_iter()
-        .map(|&(s, _, motion)| {
-            let c = ChainConfig::fmu(s);
-            (c, cancel::run(&c, motion))
-        })
-        .collect();
-    // Stage 1.
-    let mut plan1 = Vec::new();
-    for (label, est, _) in &pairs {
-        for (i, &s) in sensors.iter().enumerate() {
-            let (job, core) = estimator_job(est, s, &mirrors[i].0, &mirrors[i].1);
-            plan1.push((label.clone(), i, job, core));
+    let (members, scenarios): (Vec<Case>, Vec<Case>) = cases(cfg)
+        .into_iter()
+        .partition(|c| matches!(c.kind, Kind::Ensemble(_)));
+    run_batch(cfg, root, &pairs, &scenarios, fmpy_out, r)?;
+    for batch in members.chunks(BATCH) {
+        run_batch(cfg, root, &pairs, batch, fmpy_out, r)?;
+    }
+    Ok(())
+}
+
+/// The stage-1 and stage-2 jobs of every case on every pair, and their results: (FMI label,
+/// case index, estimator job and core columns, manipulator job and core columns, FMU results
+/// of both stages).
+struct Staged {
+    plan: Vec<(String, usize)>,
+    jobs: [Vec<Job>; 2],
+    core: [Vec<Columns>; 2],
+    got: [Vec<Columns>; 2],
+}
+
+fn stages(
+    pairs: &[(String, PathBuf, PathBuf)],
+    cases: &[Case],
+    mirrors: &[(ChainConfig, ChainOutput)],
+) -> Result<Staged, String> {
+    let mut plan = Vec::new();
+    let (mut jobs1, mut core1) = (Vec::new(), Vec::new());
+    for (label, est, _) in pairs {
+        for (i, c) in cases.iter().enumerate() {
+            let (mut job, mut core) = estimator_job(est, c.sensor, &mirrors[i].0, &mirrors[i].1);
+            if matches!(c.kind, Kind::Ensemble(_)) {
+                // The bound's input and the supervisor's gain, for the member's score.
+                job.outputs.extend(names(ESTIMATE_B));
+                job.outputs.extend(names(GAIN_B));
+                core.extend(vec_columns(ESTIMATE_B, &mirrors[i].1.band_b));
+                core.extend(vec_columns(GAIN_B, &mirrors[i].1.gain));
+            }
+            plan.push((label.clone(), i));
+            jobs1.push(job);
+            core1.push(core);
         }
     }
-    let jobs1: Vec<Job> = plan1.iter().map(|p| p.2.clone()).collect();
     let got1 = fmi_crate::run_all(&jobs1)?;
     // Stage 2, on stage 1's own outputs.
-    let mut plan2 = Vec::new();
-    for (k, (label, i, _, _)) in plan1.iter().enumerate() {
-        let man = pairs.iter().find(|p| &p.0 == label).expect("pair").2;
+    let (mut jobs2, mut core2) = (Vec::new(), Vec::new());
+    for (k, (label, i)) in plan.iter().enumerate() {
+        let man = &pairs.iter().find(|p| &p.0 == label).expect("pair").2;
         let (job, core) = manipulator_job(man, &got1[k], &mirrors[*i].1);
-        plan2.push((label.clone(), *i, job, core));
+        jobs2.push(job);
+        core2.push(core);
     }
-    let jobs2: Vec<Job> = plan2.iter().map(|p| p.2.clone()).collect();
     let got2 = fmi_crate::run_all(&jobs2)?;
-    let fmpy =
-        fmpy_out.map(|out| run_python(root, out, &jobs1).and_then(|a| run_python(root, out, &jobs2).map(|b| (a, b))));
-    let start = (cancel::SETTLE_S / crate::run::scenario::T_S).round() as usize;
-    for (k, (label, i, _, core)) in plan1.iter().enumerate() {
-        let (sensor, scenario, _) = cases[*i];
-        let key = if scenario == TONAL {
-            sensor.key().to_string()
-        } else {
-            format!("{}.{scenario}", sensor.key())
-        };
-        let (req, what) = match scenario {
-            TONAL => (REQ, sensors[*i].label().to_string()),
-            REPLAY => (replay::ID, format!("{}, replayed recording", sensors[*i].label())),
-            _ => (safe::ID, format!("{}, {scenario}", sensors[*i].label())),
-        };
-        let (_, d1, t1) = compare(&got1[k], core)?;
-        let (_, d2, t2) = compare(&got2[k], &plan2[k].3)?;
+    Ok(Staged {
+        plan,
+        jobs: [jobs1, jobs2],
+        core: [core1, core2],
+        got: [got1, got2],
+    })
+}
+
+/// The estimator FMU's {B} tremor output (the bound's input) and the supervisor's gain.
+const ESTIMATE_B: &str = "estimate.tremor_tip_displacement_b";
+const GAIN_B: &str = "tremor.cancel_gain_b";
+
+/// FMPy on the jobs of the cases it runs, both stages; per job of `s`, its FMPy results (None
+/// where FMPy does not run the case), or why FMPy failed.
+type FmpyRuns = Result<Vec<Option<[Columns; 2]>>, String>;
+
+fn fmpy_runs(root: &Path, out: &Path, cases: &[Case], s: &Staged) -> FmpyRuns {
+    let picked: Vec<usize> = (0..s.plan.len()).filter(|&k| cases[s.plan[k].1].fmpy).collect();
+    let mut v: Vec<Option<[Columns; 2]>> = vec![None; s.plan.len()];
+    if picked.is_empty() {
+        return Ok(v);
+    }
+    let pick = |jobs: &[Job]| picked.iter().map(|&k| jobs[k].clone()).collect::<Vec<_>>();
+    let a = run_python(root, out, &pick(&s.jobs[0]))?;
+    let b = run_python(root, out, &pick(&s.jobs[1]))?;
+    for ((k, a), b) in picked.into_iter().zip(a).zip(b) {
+        v[k] = Some([a, b]);
+    }
+    Ok(v)
+}
+
+fn run_batch(
+    cfg: &RunConfig,
+    root: &Path,
+    pairs: &[(String, PathBuf, PathBuf)],
+    cases: &[Case],
+    fmpy_out: Option<&Path>,
+    r: &mut FmuResults,
+) -> Result<(), String> {
+    let mirrors: Vec<(ChainConfig, ChainOutput)> = cases.par_iter().map(|c| c.mirror(cfg)).collect();
+    let s = stages(pairs, cases, &mirrors)?;
+    let fmpy = fmpy_out.map(|out| fmpy_runs(root, out, cases, &s));
+    for (k, (label, i)) in s.plan.iter().enumerate() {
+        let case = &cases[*i];
+        let (req, key, what) = case.ids(cfg);
+        let (_, d1, t1) = compare(&s.got[0][k], &s.core[0][k])?;
+        let (_, d2, t2) = compare(&s.got[1][k], &s.core[1][k])?;
         r.checks.push(FmuCheck {
             id: format!("chk.fmu.{label}.cancel.{key}.bit_identical"),
             requirement: req.into(),
@@ -239,67 +384,129 @@ pub fn run(root: &Path, fmpy_out: Option<&Path>, r: &mut FmuResults) -> Result<(
             passed: d1 + d2 == 0,
             detail: format!("estimator {t1} values, {d1} differ; manipulator {t2} values, {d2} differ"),
         });
-        if let Some(f) = &fmpy {
-            let (passed, detail) = match f {
-                Ok((a, b)) => {
-                    let (_, e1, n1) = compare(&a[k], &got1[k])?;
-                    let (_, e2, n2) = compare(&b[k], &got2[k])?;
-                    (e1 + e2 == 0, format!("{} values, {} differ", n1 + n2, e1 + e2))
-                }
-                Err(e) => (false, format!("FMPy not run: {e}")),
-            };
-            r.checks.push(FmuCheck {
-                id: format!("chk.fmu.{label}.cancel.{key}.fmpy_agrees"),
-                requirement: req.into(),
-                description: format!(
-                    "Cancellation chain, {label}, {what}: FMPy simulate_fmu is bit-identical to the fmi-crate runs of both stages"
-                ),
-                passed,
-                detail,
-            });
+        if let Some(f) = fmpy.as_ref().filter(|_| case.fmpy) {
+            r.checks.push(fmpy_check(f, k, &s, label, req, &key, &what)?);
         }
+        let (c, m) = &mirrors[*i];
         // The physical tip: true tremor plus the FMU's actuator displacement in {W}.
-        let m = &mirrors[*i].1;
-        let disp = vectors(&got2[k], "actuator.displacement_b")?;
-        let residual: Vec<Vector3<f64>> = (0..m.tremor_w.len())
-            .map(|j| m.tremor_w[j] + m.body[j].attitude_wb * disp[j])
-            .collect();
-        if scenario != TONAL && scenario != REPLAY {
-            let act: Vec<Vector3<f64>> = (0..m.tremor_w.len()).map(|j| m.body[j].attitude_wb * disp[j]).collect();
-            let (change, _) = safe::change_db(&m.tremor_w, &act, crate::run::scenario::T_S);
-            r.figures.push(FmuFigure {
-                id: format!("cancel_safe.fmu.{label}.{key}.change_db"),
-                requirement: safe::ID.into(),
-                quantity: format!("{what}, through the {label} TremorImuEstimator and Manipulator FMUs"),
-                value: change,
-                unit: "dB".into(),
-                ci95: None,
-            });
-            continue;
-        }
-        let a = cancel::attenuation_db(
-            cancel::band_rms3(&m.tremor_w, start),
-            cancel::band_rms3(&residual, start),
-        );
-        r.figures.push(FmuFigure {
-            id: if scenario == TONAL {
-                format!("cancel.fmu.{label}.{key}.attenuation")
-            } else {
-                format!("cancel_replay.fmu.{label}.{}.attenuation", sensor.key())
-            },
-            requirement: req.into(),
-            quantity: format!("{what}, through the {label} TremorImuEstimator and Manipulator FMUs"),
-            value: a,
+        let disp = vectors(&s.got[1][k], "actuator.displacement_b")?;
+        let act: Vec<Vector3<f64>> = (0..m.tremor_w.len()).map(|j| m.body[j].attitude_wb * disp[j]).collect();
+        let quantity = format!("{what}, through the {label} TremorImuEstimator and Manipulator FMUs");
+        let figure = |id: String, requirement: &str, value: f64| FmuFigure {
+            id,
+            requirement: requirement.into(),
+            quantity: quantity.clone(),
+            value,
             unit: "dB".into(),
             ci95: None,
-        });
+        };
+        match case.kind {
+            Kind::Safe(scenario, _) => {
+                let (change, _) = safe::change_db(&m.tremor_w, &act, crate::run::scenario::T_S);
+                let id = format!("cancel_safe.fmu.{label}.{}.{scenario}.change_db", case.sensor.key());
+                r.figures.push(figure(id, safe::ID, change));
+            }
+            Kind::Tonal | Kind::Replay => {
+                let start = (cancel::SETTLE_S / crate::run::scenario::T_S).round() as usize;
+                let residual: Vec<Vector3<f64>> = m.tremor_w.iter().zip(&act).map(|(a, b)| a + b).collect();
+                let a = cancel::attenuation_db(
+                    cancel::band_rms3(&m.tremor_w, start),
+                    cancel::band_rms3(&residual, start),
+                );
+                let id = match case.kind {
+                    Kind::Tonal => format!("cancel.fmu.{label}.{}.attenuation", case.sensor.key()),
+                    _ => format!("cancel_replay.fmu.{label}.{}.attenuation", case.sensor.key()),
+                };
+                r.figures.push(figure(id, req, a));
+            }
+            Kind::Ensemble(member) => {
+                // The member's score from the FMUs' outputs: the actuator, the estimator's {B}
+                // output and the supervisor's gain; the truth of the mirror.
+                let o = ChainOutput {
+                    actuator_w: act,
+                    band_b: vectors(&s.got[0][k], ESTIMATE_B)?,
+                    gain: vectors(&s.got[0][k], GAIN_B)?,
+                    ..m.clone()
+                };
+                let sc = ensemble::score_ahead(&o, ensemble::bound_ahead(c));
+                r.cancel_ensemble.push(FmuEnsembleMember {
+                    fmi: label.clone(),
+                    sensor: case.sensor.key().into(),
+                    member,
+                    attenuation_db: sc.attenuation_db,
+                    bound_db: sc.bound_db,
+                    mean_gain: sc.mean_gain,
+                    fmpy: case.fmpy && fmpy.is_some(),
+                });
+            }
+        }
     }
     Ok(())
+}
+
+/// The FMPy check of job `k` of `s`, a job of a case FMPy runs.
+fn fmpy_check(
+    fmpy: &FmpyRuns,
+    k: usize,
+    s: &Staged,
+    label: &str,
+    req: &str,
+    key: &str,
+    what: &str,
+) -> Result<FmuCheck, String> {
+    let (passed, detail) = match fmpy {
+        Ok(v) => match &v[k] {
+            Some([a, b]) => {
+                let (_, e1, n1) = compare(a, &s.got[0][k])?;
+                let (_, e2, n2) = compare(b, &s.got[1][k])?;
+                (e1 + e2 == 0, format!("{} values, {} differ", n1 + n2, e1 + e2))
+            }
+            None => (false, "FMPy did not return this job".to_string()),
+        },
+        Err(e) => (false, format!("FMPy not run: {e}")),
+    };
+    Ok(FmuCheck {
+        id: format!("chk.fmu.{label}.cancel.{key}.fmpy_agrees"),
+        requirement: req.into(),
+        description: format!(
+            "Cancellation chain, {label}, {what}: FMPy simulate_fmu is bit-identical to the fmi-crate runs of both stages"
+        ),
+        passed,
+        detail,
+    })
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The FMU cases of a configuration (`FMU_CONFIG=full`, default the test configuration)
+    /// with the built FMUs, fmi crate only: every check, figure and ensemble member printed,
+    /// with the time they took (`cargo test --release -p verification --lib
+    /// cancel::fmu::tests::print -- --ignored --nocapture`).
+    #[test]
+    #[ignore]
+    fn print() {
+        let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+        let full = std::env::var("FMU_CONFIG").is_ok_and(|v| v == "full");
+        let cfg = if full { RunConfig::full() } else { RunConfig::test() };
+        let t0 = std::time::Instant::now();
+        let mut r = FmuResults::default();
+        run(&cfg, &root, None, &mut r).unwrap();
+        eprintln!("{} cases in {:.1} s", cases(&cfg).len(), t0.elapsed().as_secs_f64());
+        for c in &r.checks {
+            eprintln!("{} {}: {}", if c.passed { "ok  " } else { "FAIL" }, c.id, c.detail);
+        }
+        for f in &r.figures {
+            eprintln!("{}: {:.3} {}", f.id, f.value, f.unit);
+        }
+        for m in &r.cancel_ensemble {
+            eprintln!(
+                "{} {} member {}: {:.3} dB, bound {:.3} dB, gain {:.3}",
+                m.fmi, m.sensor, m.member, m.attenuation_db, m.bound_db, m.mean_gain
+            );
+        }
+    }
 
     /// Where the estimator FMU first departs from the core library on a case (`FMU_CASE`, an
     /// index into [`cases`]), printed per column.
@@ -308,9 +515,10 @@ mod tests {
     fn first_difference() {
         let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
         let i: usize = std::env::var("FMU_CASE").ok().and_then(|v| v.parse().ok()).unwrap_or(5);
-        let (s, name, motion) = cases()[i];
-        let c = ChainConfig::fmu(s);
-        let m = cancel::run(&c, motion);
+        let cfg = RunConfig::test();
+        let case = cases(&cfg)[i];
+        let (s, (_, name, _)) = (case.sensor, case.ids(&cfg));
+        let (c, m) = case.mirror(&cfg);
         let ests = built_fmus(&root, "TremorImuEstimator");
         let (mut job, mut core) = estimator_job(&ests[0].1, s, &c, &m);
         // The estimator itself, natively, on the FMU schedule (row j takes sample j - 1).

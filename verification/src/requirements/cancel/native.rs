@@ -262,14 +262,17 @@ pub(crate) fn cancel(cx: &mut Ctx) {
         for fig in f
             .figures
             .iter()
-            .filter(|x| x.requirement == ID && x.id.ends_with(".attenuation"))
+            .filter(|x| x.requirement == ID && x.id.starts_with("cancel.fmu.") && x.id.ends_with(".attenuation"))
         {
-            let paper = fig.id.contains(".paper.");
-            let bound = tonal_bounds[if paper { 0 } else { 1 }];
+            let Some(k) = Sensor::position_in_id(&fig.id) else {
+                acc.fmu(format!("{}: sensor preset", fig.id), None, Bound::Above(0.0));
+                continue;
+            };
+            let bound = tonal_bounds[k];
             acc.fmu(
                 format!("{}: tonal scenario, attenuation, dB", fig.quantity),
                 fig.value,
-                Bound::Above(if paper { 2.0 } else { 0.0 }),
+                Bound::Above(tonal_floor_db(Sensor::ALL[k])),
             );
             acc.fmu(
                 format!(
@@ -423,17 +426,22 @@ fn sensor_figures(
     (a, r)
 }
 
+/// The tonal scenario's least attenuation: 2 dB with the paper sensor, else 0 dB.
+fn tonal_floor_db(sensor: Sensor) -> f64 {
+    if sensor == Sensor::Paper { 2.0 } else { 0.0 }
+}
+
 /// The tonal scenario's verdict per preset: the attenuation over the second half beside the
-/// causal bound of the same run ([`ensemble::score`]); returns the bounds of the paper sensor
-/// and the ADXL355, dB.
+/// causal bound of the same run ([`ensemble::score`]); returns the bounds per preset of
+/// [`Sensor::ALL`], dB.
 fn tonal_verdict(
     cx: &mut Ctx,
     runs: &BTreeMap<String, ChainOutput>,
     acc: &mut Acceptance,
     findings: &mut Vec<String>,
-) -> [f64; 2] {
-    let mut bounds = [f64::NAN; 2];
-    for sensor in Sensor::ALL {
+) -> [f64; 3] {
+    let mut bounds = [f64::NAN; 3];
+    for (k, sensor) in Sensor::ALL.into_iter().enumerate() {
         let (key, label) = (sensor.key(), sensor.label());
         let sc = ensemble::score(&runs[key]);
         cx.b.fig(
@@ -465,7 +473,7 @@ fn tonal_verdict(
         acc.native(
             format!("{label}, tonal: attenuation, dB"),
             sc.attenuation_db,
-            Bound::Above(if sensor == Sensor::Paper { 2.0 } else { 0.0 }),
+            Bound::Above(tonal_floor_db(sensor)),
         );
         findings.push(format!(
             "tonal scenario, {label}: {} dB over the second half against the bound {} dB (shortfall {} dB), mean supervisor gain {}",
@@ -474,11 +482,7 @@ fn tonal_verdict(
             fmt(short),
             fmt(sc.mean_gain)
         ));
-        match sensor {
-            Sensor::Paper => bounds[0] = sc.bound_db,
-            Sensor::Adxl355 => bounds[1] = sc.bound_db,
-            Sensor::Ideal => {}
-        }
+        bounds[k] = sc.bound_db;
     }
     bounds
 }

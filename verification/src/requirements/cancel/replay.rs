@@ -102,14 +102,10 @@ pub(crate) fn replay_requirement(cx: &mut Ctx) {
             (s, score(cancel::run(&cfg, &replay_motion)))
         })
         .collect();
-    let mut bounds = [f64::NAN; 2];
-    for (sensor, sc) in rows {
+    let mut bounds = [f64::NAN; 3];
+    for (k, (sensor, sc)) in rows.into_iter().enumerate() {
         let (key, label) = (sensor.key(), sensor.label());
-        match sensor {
-            Sensor::Paper => bounds[0] = sc.bound_db,
-            Sensor::Adxl355 => bounds[1] = sc.bound_db,
-            Sensor::Ideal => {}
-        }
+        bounds[k] = sc.bound_db;
         for (k, what, v) in [
             (
                 "attenuation",
@@ -172,11 +168,11 @@ pub(crate) fn replay_requirement(cx: &mut Ctx) {
     }
     if let Some(f) = cx.fmu {
         for fig in f.figures.iter().filter(|x| x.requirement == ID) {
-            let bound = if fig.id.contains(".paper.") {
-                bounds[0]
-            } else {
-                bounds[1]
+            let Some(k) = Sensor::position_in_id(&fig.id) else {
+                acc.fmu(format!("{}: sensor preset", fig.id), None, Bound::Above(0.0));
+                continue;
             };
+            let bound = bounds[k];
             acc.fmu(
                 format!("{}: attenuation from 10 s, dB", fig.quantity),
                 fig.value,
