@@ -481,18 +481,28 @@ mod tests {
     use super::*;
 
     /// The FMU cases of a configuration (`FMU_CONFIG=full`, default the test configuration)
-    /// with the built FMUs, fmi crate only: every check, figure and ensemble member printed,
-    /// with the time they took (`cargo test --release -p verification --lib
-    /// cancel::fmu::tests::print -- --ignored --nocapture`).
+    /// with the built FMUs, fmi crate only (`FMU_FMPY=1`: FMPy too; `FMU_MEMBERS=0`: no
+    /// ensemble member): every check, figure and ensemble member printed, with the time they
+    /// took (`cargo test --release -p verification --lib cancel::fmu::tests::print -- --ignored
+    /// --nocapture`).
     #[test]
     #[ignore]
     fn print() {
         let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
-        let full = std::env::var("FMU_CONFIG").is_ok_and(|v| v == "full");
-        let cfg = if full { RunConfig::full() } else { RunConfig::test() };
+        let env = |k: &str, v: &str| std::env::var(k).is_ok_and(|x| x == v);
+        let mut cfg = if env("FMU_CONFIG", "full") {
+            RunConfig::full()
+        } else {
+            RunConfig::test()
+        };
+        if env("FMU_MEMBERS", "0") {
+            cfg.cancel_ensemble_fmu_families.clear();
+        }
+        let out = root.join("target").join("verification-fmu-print");
+        std::fs::create_dir_all(&out).unwrap();
         let t0 = std::time::Instant::now();
         let mut r = FmuResults::default();
-        run(&cfg, &root, None, &mut r).unwrap();
+        run(&cfg, &root, env("FMU_FMPY", "1").then_some(out.as_path()), &mut r).unwrap();
         eprintln!("{} cases in {:.1} s", cases(&cfg).len(), t0.elapsed().as_secs_f64());
         for c in &r.checks {
             eprintln!("{} {}: {}", if c.passed { "ok  " } else { "FAIL" }, c.id, c.detail);
