@@ -18,6 +18,7 @@ The chained estimator is checked bit for bit against the estimator FMU run alone
 against the motion FMU's band-passed truth (R-TREMOR's figure: RMS error < 1 um along X_W).
 """
 
+import functools
 import zipfile
 from pathlib import Path
 
@@ -214,6 +215,12 @@ def test_ecos_and_libcosim_agree_bit_for_bit():
             assert same_bits(a[k], b[k]), k
 
 
+@functools.lru_cache(maxsize=None)
+def fmpy_ssp_run(noise):
+    """`run_fmpy(noise)` once per session (two tests read the same run)."""
+    return run_fmpy(noise)
+
+
 def run_fmpy(noise=True):
     """FMPy's SSP master on the FMI 2.0 system: rows 0..STEPS (row 0, at t = 0, is not recorded
     by FMPy and is NaN here), the wall time per system step, and the readings each component
@@ -271,12 +278,6 @@ def ssd_bound(ssp):
     )
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="finding: with the drift loop's 20 Hz reference low-pass (R-VIBRATION) the noise-free "
-    "chain's X_W tremor error in FMPy's SSP run is 1.067 um RMS, over R-TREMOR's 1 um "
-    "(the report's tremor_db noise-free X_W error moved 1.095 -> 1.119 um)",
-)
 def test_fmpy_ssp():
     """FMPy 0.3.32's SSP master (Jacobi, like ecos and libcosim, but nothing is propagated in
     Initialization Mode and every connected input is 0.0 in the first step): TremorImu holds its
@@ -284,8 +285,8 @@ def test_fmpy_ssp():
     estimator equals the estimator FMU stepped alone on the readings it was given: zeros in the
     step from t = 0, then TremorImu's readings one step late."""
 
-    for noise, limit in [(True, NOISE_FLOOR_RMS_M), (False, TREMOR_RMS_LIMIT_M)]:
-        rows, per_step = run_fmpy(noise)
+    for noise in [True, False]:
+        rows, per_step = fmpy_ssp_run(noise)
         print(f"FMPy FMI 2 (noise {noise}): {per_step * 1e6:.1f} us per system step (3 FMUs)")
         for n in READINGS:
             seen = rows[("estimator", n)]
@@ -303,4 +304,18 @@ def test_fmpy_ssp():
         )
         for n in names:
             assert same_bits(rows[("estimator", n)][1:], alone[n][1:]), n
-        check_tremor_band(rows, 2, limit)
+        if noise:
+            check_tremor_band(rows, 2, NOISE_FLOOR_RMS_M)
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="finding: with the drift loop's 20 Hz reference low-pass (R-VIBRATION) the noise-free "
+    "chain's X_W tremor error in FMPy's SSP run is 1.067 um RMS, over R-TREMOR's 1 um "
+    "(the report's tremor_db noise-free X_W error moved 1.095 -> 1.119 um)",
+)
+def test_fmpy_ssp_noise_free_tremor_error_within_r_tremor():
+    """R-TREMOR's 1 um on the noise-free chain of `test_fmpy_ssp` (the same run): a finding
+    while it fails, kept apart so that the rest of that test still guards FMPy's SSP path."""
+    rows, _ = fmpy_ssp_run(False)
+    check_tremor_band(rows, 2, TREMOR_RMS_LIMIT_M)
