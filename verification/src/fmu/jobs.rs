@@ -27,21 +27,7 @@ use tremor_imu::sensor::{AccelParams, AccelerometerArray};
 use tremor_imu::{Channel, Readings};
 
 /// Input names of TremorImu, in [`inputs_of`] order.
-pub const INPUTS: [&str; 13] = [
-    "body.acceleration_w.x",
-    "body.acceleration_w.y",
-    "body.acceleration_w.z",
-    "body.attitude_wb.w",
-    "body.attitude_wb.x",
-    "body.attitude_wb.y",
-    "body.attitude_wb.z",
-    "body.angular_velocity_b.x",
-    "body.angular_velocity_b.y",
-    "body.angular_velocity_b.z",
-    "body.angular_acceleration_b.x",
-    "body.angular_acceleration_b.y",
-    "body.angular_acceleration_b.z",
-];
+pub use tremor_imu_fmu::reference::IMU_INPUTS as INPUTS;
 
 /// Output of every TremorImu job: the tremor-band tip displacement X_W.
 pub const TIP_X: &str = "estimate.tremor_tip_displacement_w.x";

@@ -158,7 +158,7 @@ pub(crate) fn manipulator_job(fmu: &Path, command: &Columns, m: &ChainOutput) ->
 }
 
 /// The estimator FMU's default `screening.range`, m/s^2 (2 g).
-pub const SCREENING_RANGE_MPS2: f64 = 2.0 * tremor_imu::G0;
+pub use tremor_imu_fmu::models::tremor_imu_estimator::DEFAULT_RANGE_MPS2 as SCREENING_RANGE_MPS2;
 
 /// What a case of the FMU chain is judged on.
 #[derive(Clone, Copy)]
