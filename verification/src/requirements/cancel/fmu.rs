@@ -385,6 +385,14 @@ fn run_batch(
             detail: format!("estimator {t1} values, {d1} differ; manipulator {t2} values, {d2} differ"),
         });
         if let Some(f) = fmpy.as_ref().filter(|_| case.fmpy) {
+            let what = match case.kind {
+                Kind::Ensemble(_) => format!(
+                    "{what} (for its cost FMPy runs this one of the preset's ensemble members through the FMUs, Q {}, {} Hz)",
+                    ensemble::FMPY_FAMILY.0,
+                    ensemble::FMPY_FAMILY.1
+                ),
+                _ => what.clone(),
+            };
             r.checks.push(fmpy_check(f, k, &s, label, req, &key, &what)?);
         }
         let (c, m) = &mirrors[*i];
