@@ -525,7 +525,7 @@
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- 112 -->
-    <ScalarVariable name="estimator.bias.gravity_tolerance" valueReference="111" description="Stationary detector: the magnitude of the low-passed fused readings within this of G0 (drift_bounded only)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="estimator.bias.gravity_tolerance" valueReference="111" description="Stationary detector: the magnitude of the low-passed fused readings within this of its gravity-magnitude reference (the magnitude this unit reads at rest, within 155 mg of G0) (drift_bounded only)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" min="1e-6" max="1000.0" start="0.3"/>
     </ScalarVariable>
     <!-- 113 -->

@@ -55,7 +55,7 @@ pub fn declare(b: &mut TableBuilder) -> BiasVrs {
         "m/s2",
         1e-6,
         1e3,
-        "Stationary detector: the magnitude of the low-passed fused readings within this of G0",
+        "Stationary detector: the magnitude of the low-passed fused readings within this of its gravity-magnitude reference (the magnitude this unit reads at rest, within 155 mg of G0)",
     );
     let highpass_threshold = real(
         "highpass_threshold",

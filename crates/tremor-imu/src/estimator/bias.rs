@@ -26,12 +26,22 @@
 //!   learnt vector is the one that fits every orientation seen.
 //!
 //! # Stationary detector
-//! The detector reads the fused readings of eq. (14) as they are (bias-corrected, without the
+//! The detector reads the fused readings of eq. (14) as the sensors give them (without the
+//! learnt specific-force bias, so that a learning step is no motion to it; without the
 //! rotation terms of eq. 1b, which carry the estimated rate: a bias not yet learnt spins the
 //! estimate about Z_B at several rad/s, whose centripetal term would hide the rest it needs),
 //! through a first-order low-pass `f_f` at [`FAST_TIME_CONSTANT_S`]. Rest is declared when,
 //! for [`BiasLearning::hold_s`] without a break:
-//! - `|f_f|` is within [`BiasLearning::gravity_tolerance_mps2`] of G0, and
+//! - `|f_f|` is within [`BiasLearning::gravity_tolerance_mps2`] of the gravity-magnitude
+//!   reference `m`: the magnitude as this unit reads gravity, a first-order low-pass of
+//!   `|f_f|` at [`GRAVITY_REFERENCE_TIME_CONSTANT_S`] started on the first sample, held within
+//!   [`GRAVITY_MAGNITUDE_BOUND_MPS2`] of G0 (the datasheet's bound on how far an uncalibrated
+//!   unit reads 1 g from G0). Compared with G0 itself, a unit whose zero-g offset and
+//!   sensitivity error along gravity exceed the tolerance would never be at rest and nothing
+//!   would be learnt (ADXL355 unit 1 as delivered on the recommended design: `|f| - G0` = +0.39 m/s^2, 9.8 deg
+//!   of tilt unlearnt). What the reference gives up is a steady acceleration without
+//!   high-pass content held longer than a few `tau_m`, i.e. travelling tens of metres: not a
+//!   hand-held instrument's motion; and
 //! - its high-pass content, `|f_f - f_s|` with `f_s` a first-order low-pass at
 //!   [`SLOW_TIME_CONSTANT_S`], mean-squared over [`DETECTOR_TIME_CONSTANT_S`], is below
 //!   [`BiasLearning::highpass_threshold_mps2`] RMS. A rotation about a horizontal axis turns
@@ -83,6 +93,18 @@ pub const FAST_TIME_CONSTANT_S: f64 = 0.01;
 pub const SLOW_TIME_CONSTANT_S: f64 = 0.5;
 /// Time constant of the mean square of the detector's high-pass content, s.
 pub const DETECTOR_TIME_CONSTANT_S: f64 = 0.2;
+/// Time constant of the detector's gravity-magnitude reference `m`, s: longer than the hold
+/// (1.5 s) and the slow low-pass (0.5 s), so that the onset of an acceleration shows in
+/// `|f_f| - m` for seconds after the high-pass test has forgotten it (an acceleration `a` stays
+/// beyond the tolerance for `tau_m ln(a / tol)`); short against a warm-up (minutes), which it
+/// follows.
+pub const GRAVITY_REFERENCE_TIME_CONSTANT_S: f64 = 5.0;
+/// Bound on the departure of the reference `m` from G0, m/s^2: 155 mg, the largest departure
+/// of a pair mean of eq. (14) from 1 g that Analog Devices' ADXL354/ADXL355 data sheet
+/// (Rev. D, 6/2025, Table 2, the recommended design's part) allows: 0 g offset +-75 mg max plus
+/// sensitivity +-8 % (235,520..276,480 LSB/g about 256,000) at 1 g. A unit reading gravity
+/// beyond it is out of its data sheet and is never taken to be at rest.
+pub const GRAVITY_MAGNITUDE_BOUND_MPS2: f64 = 0.155 * G0;
 
 /// Parameters of the bias handling.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -90,7 +112,7 @@ pub struct BiasLearning {
     /// Learn the biases at rest and apply the zero-rate update; `false`: the drift bounding
     /// alone (no detector effect, biases stay zero).
     pub enabled: bool,
-    /// Rest needs `| |f_l| - G0 |` below this, m/s^2.
+    /// Rest needs `| |f_f| - m |` below this (`m` the gravity-magnitude reference), m/s^2.
     pub gravity_tolerance_mps2: f64,
     /// Rest needs the RMS high-pass content of the tilt reference below this, m/s^2.
     pub highpass_threshold_mps2: f64,
@@ -180,12 +202,20 @@ pub struct BiasState<T: Lane = f64> {
     pub slow_force_b_mps2: Vector3<T>,
     /// Mean square of the high-pass content `f_f - f_s`, (m/s^2)^2.
     pub highpass_ms_mps2_sq: T,
+    /// The gravity-magnitude reference `m` of the detector, m/s^2 (module doc).
+    #[serde(default = "g0::<T>")]
+    pub gravity_magnitude_mps2: T,
     /// Time both rest conditions have held, s (saturates at the hold time).
     pub still_s: T,
     /// Rest time learnt so far, s (saturates at the longer learning time constant).
     pub learnt_s: T,
     /// 1 at rest, 0 in motion (of the last sample).
     pub stationary: T,
+}
+
+/// G0 in every lane (the reference of a state written before it existed).
+fn g0<T: Lane>() -> T {
+    T::splat(G0)
 }
 
 impl<T: Lane> BiasState<T> {
@@ -197,6 +227,7 @@ impl<T: Lane> BiasState<T> {
             fast_force_b_mps2: Vector3::zeros(),
             slow_force_b_mps2: Vector3::zeros(),
             highpass_ms_mps2_sq: T::splat(0.0),
+            gravity_magnitude_mps2: T::splat(G0),
             still_s: T::splat(0.0),
             learnt_s: T::splat(0.0),
             stationary: T::splat(0.0),
@@ -214,6 +245,7 @@ pub(super) struct BiasRun<T: Lane> {
     k_fast: f64,
     k_slow: f64,
     k_ms: f64,
+    k_gravity: f64,
     pub(super) k_zero: f64,
     k_alpha: f64,
     k_force: f64,
@@ -230,6 +262,7 @@ impl<T: Lane> BiasRun<T> {
             k_fast: t / FAST_TIME_CONSTANT_S,
             k_slow: t / SLOW_TIME_CONSTANT_S,
             k_ms: t / DETECTOR_TIME_CONSTANT_S,
+            k_gravity: t / GRAVITY_REFERENCE_TIME_CONSTANT_S,
             k_zero: t / p.zero_rate_time_constant_s,
             k_alpha: t / p.learning_time_constant_s,
             k_force: t / p.force_learning_time_constant_s,
@@ -252,20 +285,27 @@ impl<T: Lane> BiasRun<T> {
     #[inline(always)]
     pub(super) fn update(&self, st: &mut BiasState<T>, f: &Vector3<T>, alpha: &Vector3<T>, n: u64, first: bool) -> T {
         let c = |v: f64| T::splat(v);
+        // The fused readings as the sensors give them (the learnt force bias added back).
+        let raw = f + st.specific_force_bias_b_mps2;
+        let bound = c(GRAVITY_MAGNITUDE_BOUND_MPS2);
         if first {
-            st.fast_force_b_mps2 = *f;
-            st.slow_force_b_mps2 = *f;
+            st.fast_force_b_mps2 = raw;
+            st.slow_force_b_mps2 = raw;
+            let m = raw.norm_squared().simd_sqrt();
+            st.gravity_magnitude_mps2 = m.simd_clamp(c(G0) - bound, c(G0) + bound);
         }
         // Detector: magnitude and high-pass content of the low-passed fused readings.
-        st.fast_force_b_mps2 += (f - st.fast_force_b_mps2) * c(self.k_fast);
-        let f_l = &st.fast_force_b_mps2;
-        st.slow_force_b_mps2 += (f_l - st.slow_force_b_mps2) * c(self.k_slow);
-        let hp = (f_l - st.slow_force_b_mps2).norm_squared();
+        st.fast_force_b_mps2 += (raw - st.fast_force_b_mps2) * c(self.k_fast);
+        let f_f = st.fast_force_b_mps2;
+        st.slow_force_b_mps2 += (f_f - st.slow_force_b_mps2) * c(self.k_slow);
+        let hp = (f_f - st.slow_force_b_mps2).norm_squared();
         st.highpass_ms_mps2_sq += (hp - st.highpass_ms_mps2_sq) * c(self.k_ms);
-        let norm = f_l.norm_squared().simd_sqrt();
-        let dev = norm - c(G0);
+        let norm_raw = f_f.norm_squared().simd_sqrt();
+        let m = st.gravity_magnitude_mps2 + (norm_raw - st.gravity_magnitude_mps2) * c(self.k_gravity);
+        st.gravity_magnitude_mps2 = m.simd_clamp(c(G0) - bound, c(G0) + bound);
+        let dev_m = norm_raw - st.gravity_magnitude_mps2;
         let tol = c(self.p.gravity_tolerance_mps2);
-        let quiet = dev.simd_lt(tol) & dev.simd_gt(-tol);
+        let quiet = dev_m.simd_lt(tol) & dev_m.simd_gt(-tol);
         let th = self.p.highpass_threshold_mps2;
         let quiet = quiet & st.highpass_ms_mps2_sq.simd_lt(c(th * th));
         let held = (st.still_s + c(self.t)).simd_min(c(self.p.hold_s));
@@ -288,7 +328,10 @@ impl<T: Lane> BiasRun<T> {
         let gain = |k: f64| mean.simd_max(c(k));
         // b_alpha += (T / tau) (alpha_raw - b_alpha), alpha = alpha_raw - b_alpha (Fusion).
         st.angular_acceleration_bias_b_radps2 += alpha * (on * gain(self.k_alpha));
-        // Gradient step of (|f| - G0)^2 / 2 along f / |f|.
+        // Gradient step of (|f| - G0)^2 / 2 along f / |f|, on the bias-corrected force.
+        let f_l = f_f - st.specific_force_bias_b_mps2;
+        let norm = f_l.norm_squared().simd_sqrt();
+        let dev = norm - c(G0);
         let inv = c(1.0) / norm.simd_max(c(1e-3 * G0));
         let step = f_l * (inv * dev * on * gain(self.k_force));
         st.specific_force_bias_b_mps2 += step;

@@ -135,3 +135,59 @@ fn turn_on_calibration_is_the_running_mean() {
         );
     }
 }
+
+/// A unit that reads gravity further from G0 than the detector's tolerance (as delivered: a
+/// zero-g offset and a sensitivity error along gravity) is still at rest: the detector compares
+/// `|f|` with its own gravity-magnitude reference. Ideal readings at rest, Z_B up, plus
+/// [`BIAS_MPS2`] and 0.5 m/s^2 on both Z_B channels (`|f| - G0` = 0.49 m/s^2, beyond the 0.3
+/// m/s^2 tolerance): rest is declared after the hold, the angular-acceleration bias is learnt,
+/// the tilt is the direction of the fused common mode's gravity. A unit reading gravity beyond
+/// [`GRAVITY_MAGNITUDE_BOUND_MPS2`] plus the tolerance is never at rest.
+#[test]
+fn a_magnitude_offset_beyond_the_tolerance_is_still_rest() {
+    let st = BodyState::at_rest(UnitQuaternion::identity());
+    let cfg = drift_bounded_on(&st);
+    let run = |z_offset: f64| {
+        let mut b = BIAS_MPS2;
+        b[Channel::A1z.index()] += z_offset;
+        b[Channel::A2z.index()] += z_offset;
+        let r = ideal_readings(&cfg.geometry, &st) + nalgebra::SVector::<f64, 6>::from(b);
+        let mut est = AllAccelerometerEstimator::new(cfg).unwrap();
+        let mut declared = None;
+        for k in 0..30_000 {
+            est.step(&r);
+            if declared.is_none() && est.bias().unwrap().stationary == 1.0 {
+                declared = Some(k as f64 * 1e-3);
+            }
+        }
+        (declared, est, b)
+    };
+    let (declared, est, b) = run(0.5);
+    let t_rest = declared.expect("rest declared");
+    assert!((1.5..1.6).contains(&t_rest), "{t_rest} s");
+    let b_alpha = cfg.geometry.p_d_inv() * differential_accelerations(&nalgebra::SVector::from(b));
+    let learnt = est.bias().unwrap().angular_acceleration_bias_b_radps2;
+    assert!(
+        (learnt - b_alpha).norm() < 1e-3 * b_alpha.norm(),
+        "{learnt} vs {b_alpha}"
+    );
+    // The measured gravity's direction: atan(|b_h| / (G0 + b_z)) of the fused common mode.
+    let fused = Vector3::new(
+        0.5 * (b[0] + b[4]),
+        0.5 * (b[2] + b[5]),
+        crate::G0 + 0.5 * (b[1] + b[3]),
+    );
+    let horizontal = fused.xy().norm().atan2(fused.z);
+    let tilt = est
+        .estimate()
+        .attitude_wb
+        .inverse_transform_vector(&Vector3::z())
+        .angle(&Vector3::z());
+    assert!(
+        (tilt - horizontal).abs() < 0.02 * horizontal,
+        "{tilt} vs {horizontal} rad"
+    );
+    let (never, est, _) = run(GRAVITY_MAGNITUDE_BOUND_MPS2 + 0.5);
+    assert_eq!(never, None);
+    assert_eq!(est.bias().unwrap().angular_acceleration_bias_b_radps2, Vector3::zeros());
+}
