@@ -7,8 +7,9 @@
 use crate::{Result, root};
 use serde_json::{Value, json};
 use tremor_imu::design::{
-    BANDWIDTH_HZ, Constraints, Design, DesignSpec, McResult, McSettings, RESOLUTION_M, Study, TILT_MAX_DEG,
-    TILT_ORIENTATIONS, TILT_RMS_DEG, TILT_RUN_S, TILT_SETTLE_S, in_sweep, spec, study,
+    BANDWIDTH_HZ, BIAS_UNITS, Constraints, DESIGN_TEMPERATURE_CHANGE_K, Design, DesignSpec, McResult, McSettings,
+    RESOLUTION_M, Study, TILT_MAX_DEG, TILT_ORIENTATIONS, TILT_RMS_DEG, TILT_RUN_S, TILT_SETTLE_S, UNIT_EXCEEDANCE,
+    WARM_UP_TIME_CONSTANT_S, in_sweep, spec, study,
 };
 use tremor_imu::sensor::catalogue::{CATALOGUE, CostClass};
 
@@ -60,6 +61,24 @@ fn mc_json(mc: &McResult, estimator: &str) -> Value {
     })
 }
 
+/// The tilt screen with the bias figures of one design ([`tremor_imu::design::bias`]).
+fn screen_json(d: &Design) -> Value {
+    let s = &d.tilt_screen;
+    let b = &s.bias;
+    json!({
+        "rms": s.rms_deg,
+        "max": s.max_deg,
+        "bias_rms": b.rms_deg,
+        "bias_unit_level": b.unit_level_deg,
+        "bias_per_orientation_rms": b.per_orientation_rms_deg,
+        "common_mode": b.common_mode_deg,
+        "differential_at_rest": b.differential_deg,
+        "differential_unlearnt": b.differential_unlearnt_deg,
+        "temperature_change_k": b.temperature_change_k,
+        "source": format!("tremor_imu::design::DesignPoint::tilt_screen: the noise of the loop's linear model and the part's error figures after a turn-on calibration and a warm-up by {} K (tau {WARM_UP_TIME_CONSTANT_S} s): offset tempco, sensitivity tempco x 1 g along gravity, bias instability and random walk, as common mode across gravity and as differential bias through the loop (Ki), learnt at rest but for the learning's lag; per orientation gravity along X_B, Y_B, Z_B; rms = RMS over units in quadrature with the noise, max = noise 5 % level of a run + the level a unit exceeds with probability {UNIT_EXCEEDANCE}", b.temperature_change_k),
+    })
+}
+
 /// The JSON of one design (the schema of `designs.json`, plus descriptive fields).
 pub fn design_json(d: &Design) -> Value {
     let m = d.meets();
@@ -95,8 +114,9 @@ pub fn design_json(d: &Design) -> Value {
             "analytic_source": "linear model of the drift-bounded loop (tremor_imu::drift::tilt_variance_at_rest via tremor_imu::design::DesignPoint::tilt_bound): RMS of the worst orientation with gravity along a body axis; max = the level exceeded with probability <= 5 % in a 60 s run after 10 s (Rayleigh union bound)",
             "simulated_max": d.tilt_sim.as_ref().map(|t| t.max_deg),
             "simulated_rms": d.tilt_sim.as_ref().map(|t| t.rms_deg),
-            "simulated_per_orientation": d.tilt_sim.as_ref().map(|t| TILT_ORIENTATIONS.iter().zip(&t.per_orientation_deg).map(|(o, (mx, rms))| json!({"orientation": o.0, "max": mx, "rms": rms})).collect::<Vec<_>>()),
-            "simulated_source": format!("drift-bounded estimator at rest, one {TILT_RUN_S} s run per orientation from the true state, tilt from {TILT_SETTLE_S} s (design::tilt_runs)"),
+            "simulated_per_orientation": d.tilt_sim.as_ref().map(|t| TILT_ORIENTATIONS.iter().zip(&t.per_orientation_deg).zip(&t.per_unit_deg).map(|((o, (mx, rms)), u)| json!({"orientation": o.0, "max": mx, "rms": rms, "per_unit": u.iter().zip(&t.units).map(|((a, b), n)| json!({"unit": n, "max": a, "rms": b})).collect::<Vec<_>>()})).collect::<Vec<_>>()),
+            "simulated_source": format!("drift-bounded estimator at rest, one {TILT_RUN_S} s run per orientation and unit ({BIAS_UNITS:?} of the part's datasheet preset, calibrated at turn-on, warming by {DESIGN_TEMPERATURE_CHANGE_K} K with tau {WARM_UP_TIME_CONSTANT_S} s) from the true state, tilt from {TILT_SETTLE_S} s (design::tilt_runs)"),
+            "screen_with_bias": screen_json(d),
         },
         "meets": {
             "R-RES-E2E": m.resolution,
@@ -126,6 +146,13 @@ pub fn study_json(s: &Study) -> Value {
         },
         "noise_rule": "per-sample variance N^2 B with B = sample rate (the paper's 3850 mm^2/s^4 = (200 ug)^2 x 1 kHz); tremor_imu::sensor::catalogue",
         "estimator": "drift-bounded, the product default (EstimatorConfig::drift_bounded_default with the design's sample period, geometry and fusion variances; tremor_imu::design::DesignPoint::estimator_config) at rest; linearised model tremor_imu::inband; Monte Carlo of short runs, see McSettings; the paper's open-loop estimator on the same runs for the paper's and the recommended design (band_rms_um.monte_carlo_paper_estimator)",
+        "bias_figures": {
+            "temperature_change_k": DESIGN_TEMPERATURE_CHANGE_K,
+            "warm_up_time_constant_s": WARM_UP_TIME_CONSTANT_S,
+            "units": BIAS_UNITS,
+            "rule": "the tilt screen carries the parts' error figures after a turn-on calibration (tremor_imu::design::bias); the tilt runs confirm on calibrated units of the part's datasheet preset warming by the temperature change; the in-band Monte Carlo stays on the noise (the bias drift is below the band)",
+        },
+        "checked_in_design_with_bias_figures": checked_in_json(s),
         "sweep": {"designs": s.designs.len(), "seconds": s.sweep_seconds, "pareto": s.pareto.len(), "monte_carlo_seconds": s.mc_seconds},
         "paper": design_json(&s.paper),
         "recommended": s.recommended.map(|i| s.designs[i].id.clone()),
@@ -146,6 +173,30 @@ pub fn study_json(s: &Study) -> Value {
             })
         }).collect::<Vec<_>>(),
         "catalogue": CATALOGUE,
+    })
+}
+
+/// Whether the checked-in design ([`RECOMMENDED_FILE`]) meets its requirements with the bias
+/// figures, as the study evaluated it (null when the file cannot be read or the design is not
+/// in the sweep).
+fn checked_in_json(s: &Study) -> Value {
+    let Ok(file) = recommended_file() else {
+        return Value::Null;
+    };
+    let Some(d) = s.designs.iter().find(|d| d.id == file.id) else {
+        return Value::Null;
+    };
+    let m = d.meets();
+    let (max, rms) = d.tilt_deg();
+    json!({
+        "id": d.id,
+        "confirmed": d.tilt_sim.is_some(),
+        "tilt_max_deg": max,
+        "tilt_rms_deg": rms,
+        "tilt_bounds_deg": [TILT_MAX_DEG, TILT_RMS_DEG],
+        "tilt_from": if d.tilt_sim.is_some() { "tilt runs on calibrated units with the warm-up" } else { "analytic screen with the bias figures" },
+        "screen_with_bias": screen_json(d),
+        "meets": {"R-RES-E2E": m.resolution, "R-BW": m.bandwidth, "R-DRIFT-REST": m.tilt, "all": m.all()},
     })
 }
 
@@ -238,7 +289,7 @@ fn row(d: &Design) -> String {
         .as_ref()
         .map_or("-".into(), |t| format!("{:.3} / {:.3}", t.rms_deg, t.max_deg));
     format!(
-        "<tr><td>{}</td><td>{}</td><td>{}</td><td>{:.0}</td><td>{:.0} x {:.0}</td><td>{:.0}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{:.1}</td><td>{:.3} / {:.3}</td><td>{}</td><td>{}</td></tr>",
+        "<tr><td>{}</td><td>{}</td><td>{}</td><td>{:.0}</td><td>{:.0} x {:.0}</td><td>{:.0}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{:.1}</td><td>{:.3} / {:.3}</td><td>{:.3} / {:.3}</td><td>{}</td><td>{}</td></tr>",
         d.id,
         d.part.name,
         d.part.noise_density_ug_per_rthz,
@@ -258,6 +309,8 @@ fn row(d: &Design) -> String {
         d.bandwidth_hz,
         d.tilt.rms_deg,
         d.tilt.max_deg,
+        d.tilt_screen.rms_deg,
+        d.tilt_screen.max_deg,
         sim,
         if d.meets().all() { "yes" } else { "no" }
     )
@@ -281,7 +334,7 @@ pub fn study_html(s: &Study) -> String {
         }
     }
     let rec = s.recommended.map(|i| &s.designs[i]);
-    let head = "<tr><th>design</th><th>sensor</th><th>ug/rtHz</th><th>Hz</th><th>handle mm</th><th>l1 mm</th><th>analytic 8-12 Hz x/y/z um</th><th>MC</th><th>MC upper 95 %</th><th>MC upper 95 %, paper estimator</th><th>analytic 6-16 Hz</th><th>BW Hz</th><th>tilt rms/max deg, analytic</th><th>tilt rms/max deg, simulated</th><th>meets</th></tr>";
+    let head = "<tr><th>design</th><th>sensor</th><th>ug/rtHz</th><th>Hz</th><th>handle mm</th><th>l1 mm</th><th>analytic 8-12 Hz x/y/z um</th><th>MC</th><th>MC upper 95 %</th><th>MC upper 95 %, paper estimator</th><th>analytic 6-16 Hz</th><th>BW Hz</th><th>tilt rms/max deg, analytic (noise)</th><th>tilt rms/max deg, screen with bias</th><th>tilt rms/max deg, simulated (calibrated units, warm-up)</th><th>meets</th></tr>";
     let mut rows = row(&s.paper);
     if let Some(r) = rec {
         rows += &row(r);
@@ -295,13 +348,15 @@ pub fn study_html(s: &Study) -> String {
         "<!doctype html><html><head><meta charset='utf-8'><title>TremorIMU design study</title><style>body{{font-family:sans-serif}}td,th{{border:1px solid #ccc;padding:2px 5px;font-size:12px}}table{{border-collapse:collapse}}</style></head><body>\
          <h1>Design study: sensor, geometry and tip distance for &lt; 1 um in 8-12 Hz</h1>\
          <p>{} designs swept in {:.2} s; {} on the Pareto front (noise, handle diameter, handle length, cost); Monte Carlo of the confirmed ones in {:.1} s. Recommended: <b>{}</b>.</p>\
-         <p>Noise rule: per-sample variance N<sup>2</sup> B with B = sample rate, the paper's assumption (3850 mm<sup>2</sup>/s<sup>4</sup>). Estimator: the drift-bounded product default on each design. Tilt: analytic from the drift loop's linear model (worst orientation; max = 5 % exceedance level of a 60 s run), simulated by one 60 s run at rest per orientation (four orientations, from 10 s). Monte Carlo: 16 runs of 20 s at rest (the paper's design 32), world frame; the paper's open-loop estimator on the same runs for the paper's and the recommended design.</p>\
+         <p>Noise rule: per-sample variance N<sup>2</sup> B with B = sample rate, the paper's assumption (3850 mm<sup>2</sup>/s<sup>4</sup>). Estimator: the drift-bounded product default on each design. Tilt: analytic from the drift loop's linear model (worst orientation; max = 5 % exceedance level of a 60 s run), with the parts' bias figures after a turn-on calibration and a warm-up by {} K (the screen), simulated by one 60 s run at rest per orientation (four orientations, from 10 s) and unit (units {:?}, calibrated, warming). Monte Carlo: 16 runs of 20 s at rest (the paper's design 32), world frame; the paper's open-loop estimator on the same runs for the paper's and the recommended design.</p>\
          {}<h2>The paper's design, the recommended one and the thinnest confirmed design of each cost class</h2><table>{head}{rows}</table></body></html>",
         s.designs.len(),
         s.sweep_seconds,
         s.pareto.len(),
         s.mc_seconds,
         rec.map_or("none".into(), |d| d.id.clone()),
+        DESIGN_TEMPERATURE_CHANGE_K,
+        BIAS_UNITS,
         svg_plot(s)
     )
 }
@@ -364,6 +419,17 @@ pub fn run() -> Result<()> {
             d.tilt_sim.as_ref().map(|t| (t.rms_deg, t.max_deg))
         );
     }
+    let c = checked_in_json(&s);
+    eprintln!(
+        "checked-in {} with the bias figures ({DESIGN_TEMPERATURE_CHANGE_K} K, units {BIAS_UNITS:?}): tilt max {} / RMS {} deg ({}) against {TILT_MAX_DEG} / {TILT_RMS_DEG}; bias term RMS {} deg (unlearnt differential {}); meets all: {}",
+        c["id"],
+        c["tilt_max_deg"],
+        c["tilt_rms_deg"],
+        c["tilt_from"],
+        c["screen_with_bias"]["bias_rms"],
+        c["screen_with_bias"]["differential_unlearnt"],
+        c["meets"]["all"]
+    );
     eprintln!("wrote {}", dir.display());
     let file = recommended_file()?;
     let mine = s.recommended.map(|i| spec(&s.designs[i]));

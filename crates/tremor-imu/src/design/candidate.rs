@@ -2,6 +2,7 @@
 //! judged against ([`Meets`]), its tip noise from the linearised model, its bandwidth and its
 //! tilt bound; the paper's design ([`paper_design`]).
 
+use super::bias::{DESIGN_TEMPERATURE_CHANGE_K, TiltScreen};
 use super::constraints::Constraints;
 use super::results::{McResult, TiltSim};
 use super::{DesignPoint, TiltBound};
@@ -38,8 +39,11 @@ pub struct Design {
     pub band_rms_8_12_m: [f64; 3],
     pub band_rms_6_16_m: [f64; 3],
     pub bandwidth_hz: f64,
-    /// Analytic tilt bound of the drift-bounded estimator.
+    /// Analytic tilt bound of the drift-bounded estimator (sensor noise).
     pub tilt: TiltBound,
+    /// The tilt screen with the part's bias figures after a turn-on calibration and a warm-up
+    /// by [`DESIGN_TEMPERATURE_CHANGE_K`] ([`DesignPoint::tilt_screen`]).
+    pub tilt_screen: TiltScreen,
     /// Tilt runs at rest ([`tilt_runs`]), for the Monte Carlo-confirmed designs.
     pub tilt_sim: Option<TiltSim>,
     /// Monte Carlo through the drift-bounded estimator (the product default).
@@ -85,18 +89,19 @@ impl Design {
         DEFAULT_NOISE_BANDWIDTH_PER_SAMPLE_RATE * self.sample_rate_hz
     }
 
-    /// Tilt max and RMS the verdict is taken on: simulated where there are tilt runs, else the
-    /// analytic bound.
+    /// Tilt max and RMS the verdict is taken on: simulated where there are tilt runs (on the
+    /// part's calibrated units with the warm-up), else the analytic screen with the bias
+    /// figures.
     pub fn tilt_deg(&self) -> (f64, f64) {
         match &self.tilt_sim {
             Some(t) => (t.max_deg, t.rms_deg),
-            None => (self.tilt.max_deg, self.tilt.rms_deg),
+            None => (self.tilt_screen.max_deg, self.tilt_screen.rms_deg),
         }
     }
 
     /// Whether every requirement holds: resolution on the Monte Carlo upper bound where there
-    /// is one (else on the analytic figure), bandwidth, tilt (simulated where simulated, else
-    /// analytic), range.
+    /// is one (else on the analytic figure), bandwidth, tilt with the bias figures (simulated
+    /// where simulated, else the analytic screen), range.
     pub fn meets(&self) -> Meets {
         let res = match &self.monte_carlo {
             Some(mc) => mc.upper95_8_12_m.iter().all(|&x| x < RESOLUTION_M),
@@ -178,6 +183,12 @@ pub(super) fn evaluate(
     tables: &RateTables,
 ) -> Design {
     let variance = part.per_sample_variance_mps2_sq(DEFAULT_NOISE_BANDWIDTH_PER_SAMPLE_RATE * rate);
+    let point = DesignPoint {
+        part,
+        sample_rate_hz: rate,
+        geometry,
+    };
+    let noise = point.tilt_noise_variance();
     let mut d = Design {
         id,
         part,
@@ -192,12 +203,8 @@ pub(super) fn evaluate(
             .iter()
             .position(|p| p.id == part.id)
             .expect("a catalogue part")],
-        tilt: DesignPoint {
-            part,
-            sample_rate_hz: rate,
-            geometry,
-        }
-        .tilt_bound(),
+        tilt: point.tilt_bound_from(&noise),
+        tilt_screen: point.tilt_screen_from(&noise, DESIGN_TEMPERATURE_CHANGE_K),
         tilt_sim: None,
         monte_carlo: None,
         monte_carlo_paper_estimator: None,

@@ -17,11 +17,14 @@
 //!    under the constraints of [`Constraints`]. Each design gets the in-band tip noise of the
 //!    linearised model ([`crate::inband`]) per world axis in 8-12 Hz and 6-16 Hz, its
 //!    bandwidth and the tilt-error bound of the drift-bounded estimator from its loop's linear
-//!    model ([`DesignPoint::tilt_bound`], [`crate::drift::tilt_variance_at_rest`]).
+//!    model ([`DesignPoint::tilt_bound`], [`crate::drift::tilt_variance_at_rest`]), screened
+//!    with the part's bias figures after a turn-on calibration and a warm-up by
+//!    [`DESIGN_TEMPERATURE_CHANGE_K`] ([`DesignPoint::tilt_screen`], module [`bias`](mod@bias)).
 //! 2. Pareto set over (worst-axis 8-12 Hz noise, handle diameter, handle length, cost); its
 //!    designs that meet every requirement analytically (up to 64, cheapest and thinnest
 //!    first) are confirmed by a native Monte Carlo through the drift-bounded estimator, the
-//!    product default ([`monte_carlo()`]), and by tilt runs at rest ([`tilt_runs`]).
+//!    product default ([`monte_carlo()`]), and by tilt runs at rest on calibrated units of the
+//!    part's datasheet preset warming over the run ([`tilt_runs`]).
 //! 3. Recommended ([`recommend`]): within the envelope of [`Constraints`], meeting every
 //!    requirement on its Monte Carlo upper 95 % bound and its simulated tilt, the cheapest, then
 //!    the thinnest, then the one with the most margin. Its definition is checked in as
@@ -46,6 +49,7 @@ use crate::sensor::AccelParams;
 use crate::sensor::catalogue::{CATALOGUE, DEFAULT_NOISE_BANDWIDTH_PER_SAMPLE_RATE, Part};
 use serde::{Deserialize, Serialize};
 
+pub mod bias;
 pub mod candidate;
 pub mod constraints;
 pub mod monte_carlo;
@@ -53,6 +57,10 @@ pub mod results;
 pub mod study;
 pub mod sweep;
 
+pub use bias::{
+    BIAS_UNITS, BiasTilt, DESIGN_TEMPERATURE_CHANGE_K, TiltScreen, UNIT_EXCEEDANCE, WARM_UP_TIME_CONSTANT_S,
+    calibrated_unit, warm_up_k,
+};
 pub use candidate::{
     BANDWIDTH_HZ, Design, MIN_RANGE_G, Meets, PAPER_INDEX, RESOLUTION_M, TILT_MAX_DEG, TILT_RMS_DEG, bandwidth_hz,
     paper_design,
@@ -139,12 +147,28 @@ impl DesignPoint {
     /// and linearly to the max. (The sensor model of the catalogue parts is white noise only,
     /// so a simulation does not see `b`.)
     pub fn tilt_bound(&self) -> TiltBound {
+        self.tilt_bound_from(&self.tilt_noise_variance())
+    }
+
+    /// The noise's tilt variance at rest per orientation (gravity along X_B, Y_B, Z_B), rad^2:
+    /// [`tilt_variance_at_rest`] of [`Self::estimator_config`].
+    pub fn tilt_noise_variance(&self) -> [f64; 3] {
+        let cfg = self.estimator_config();
+        let c = cfg.drift.expect("the product default bounds the drift");
+        tilt_variance_at_rest(
+            &c,
+            &self.geometry,
+            &cfg.channel_noise_variance_mps2_sq,
+            cfg.sample_period_s,
+        )
+    }
+
+    /// [`Self::tilt_bound`] from the noise variances of [`Self::tilt_noise_variance`].
+    pub fn tilt_bound_from(&self, noise: &[f64; 3]) -> TiltBound {
         let cfg = self.estimator_config();
         let c = cfg.drift.expect("the product default bounds the drift");
         let t = cfg.sample_period_s;
-        let var = tilt_variance_at_rest(&c, &self.geometry, &cfg.channel_noise_variance_mps2_sq, t)
-            .into_iter()
-            .fold(0.0, f64::max);
+        let var = noise.iter().copied().fold(0.0, f64::max);
         let q = crate::drift::rate_random_walk_intensity(&self.geometry, &cfg.channel_noise_variance_mps2_sq, t);
         let scales = DriftCorrection::axis_scales(&q);
         let n = (TILT_RUN_S - TILT_SETTLE_S) * self.sample_rate_hz;

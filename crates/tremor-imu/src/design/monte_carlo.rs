@@ -1,8 +1,10 @@
 //! The design Monte Carlo ([`monte_carlo`]): runs at rest through an estimator on the sensor
 //! model of the design's part, the 8-12 Hz band power of the tip output per run, and its mean
-//! and upper 95 % bound over the runs; the tilt runs at rest ([`tilt_runs`]).
+//! and upper 95 % bound over the runs; the tilt runs at rest on calibrated units of the part
+//! with a warm-up ([`tilt_runs`]).
 
 use super::TILT_SETTLE_S;
+use super::bias::{BIAS_UNITS, calibrated_unit, warm_up_k};
 use super::candidate::Design;
 use super::results::{McResult, TiltSim};
 use crate::estimator::{AllAccelerometerEstimator, EstimatorConfig};
@@ -136,49 +138,71 @@ pub const TILT_ORIENTATIONS: [(&str, f64, f64, f64); 4] = [
     ("Z_B down", PI, 0.0, 0.0),
 ];
 
-/// The tilt runs of design number `index` ([`TiltSim`]); `duration_s` normally [`TILT_RUN_S`](super::TILT_RUN_S).
-pub fn tilt_runs(d: &Design, index: usize, duration_s: f64) -> TiltSim {
-    let per: Vec<(f64, f64)> = (0..TILT_ORIENTATIONS.len())
+/// The tilt runs of design number `index` ([`TiltSim`]); `duration_s` normally
+/// [`TILT_RUN_S`](super::TILT_RUN_S): per orientation of [`TILT_ORIENTATIONS`], the units
+/// [`BIAS_UNITS`] of the design's part ([`Part::datasheet_params`](crate::sensor::catalogue::Part::datasheet_params)),
+/// calibrated at turn-on ([`calibrated_unit`]) and warming by `temperature_change_k` over the
+/// run ([`warm_up_k`], [`AccelerometerArray::set_temperature_offset`] per sample), one per lane
+/// of one four-lane estimator, the product default started from the true state. Unit lane `l`
+/// of orientation `o` is seeded `SEED_DESIGN_TILT + (index << 4) + 4 o + l`.
+pub fn tilt_runs(d: &Design, index: usize, duration_s: f64, temperature_change_k: f64) -> TiltSim {
+    let per_unit: Vec<[(f64, f64); LANES]> = (0..TILT_ORIENTATIONS.len())
         .into_par_iter()
-        .map(|o| {
-            let (_, r, p, y) = TILT_ORIENTATIONS[o];
-            let q = UnitQuaternion::from_euler_angles(r, p, y);
-            let state = BodyState::at_rest(q);
-            let cfg = crate::analysis::known_state(&d.config(), &state);
-            let t = cfg.sample_period_s;
-            let f = specific_forces(&cfg.geometry, &state);
-            let seed = SEED_DESIGN_TILT + ((index as u64) << 4) + o as u64;
-            let mut arr = AccelerometerArray::new(d.point().accel_params(), t, seed).expect("a valid part");
-            let mut est = AllAccelerometerEstimator::new(cfg).expect("a valid design");
-            let up = q.inverse_transform_vector(&nalgebra::Vector3::z());
-            let (n, settle) = ((duration_s / t).round() as usize, (TILT_SETTLE_S / t).round() as usize);
-            let (mut max, mut sq) = (0.0f64, 0.0);
-            for k in 0..n {
-                let e = est.step(&arr.sample(&f));
-                if k >= settle {
-                    let a = e
-                        .attitude_wb
-                        .inverse_transform_vector(&nalgebra::Vector3::z())
-                        .angle(&up)
-                        .to_degrees();
-                    // NaN propagates into the max (f64::max would drop it).
-                    max = if a.is_nan() || a > max { a } else { max };
-                    sq += a * a;
-                }
-            }
-            (max, (sq / (n - settle) as f64).sqrt())
+        .map(|o| tilt_run_units(d, index, o, duration_s, temperature_change_k))
+        .collect();
+    // NaN propagates into the max (f64::max would drop it).
+    let nan_max = |a: f64, b: f64| if b.is_nan() || b > a { b } else { a };
+    let per: Vec<(f64, f64)> = per_unit
+        .iter()
+        .map(|u| {
+            u.iter()
+                .fold((0.0, 0.0), |(m, r), &(a, b)| (nan_max(m, a), nan_max(r, b)))
         })
         .collect();
-    let worst = |f: fn(&(f64, f64)) -> f64| {
-        per.iter()
-            .map(f)
-            .fold(0.0, |a: f64, b| if b.is_nan() || b > a { b } else { a })
-    };
+    let worst = |f: fn(&(f64, f64)) -> f64| per.iter().map(f).fold(0.0, nan_max);
     TiltSim {
         max_deg: worst(|p| p.0),
         rms_deg: worst(|p| p.1),
         per_orientation_deg: per,
+        units: BIAS_UNITS.to_vec(),
+        per_unit_deg: per_unit.iter().map(|u| u.to_vec()).collect(),
+        temperature_change_k,
     }
+}
+
+/// The four units of [`tilt_runs`] in orientation `o`: (max, RMS) tilt per unit, deg.
+fn tilt_run_units(d: &Design, index: usize, o: usize, duration_s: f64, dt_k: f64) -> [(f64, f64); LANES] {
+    let (_, r, p, y) = TILT_ORIENTATIONS[o];
+    let q = UnitQuaternion::from_euler_angles(r, p, y);
+    let state = BodyState::at_rest(q);
+    let cfg = crate::analysis::known_state(&d.config(), &state);
+    let t = cfg.sample_period_s;
+    let f = specific_forces(&cfg.geometry, &state);
+    let mut arrays: [AccelerometerArray; LANES] = std::array::from_fn(|l| {
+        let seed = SEED_DESIGN_TILT + ((index as u64) << 4) + (LANES * o + l) as u64;
+        AccelerometerArray::new(calibrated_unit(d.part, BIAS_UNITS[l]), t, seed).expect("a valid part")
+    });
+    let mut est = AllAccelerometerEstimator::<F64x4>::new_lanes(cfg).expect("a valid design");
+    let up = q.inverse_transform_vector(&nalgebra::Vector3::z());
+    let (n, settle) = ((duration_s / t).round() as usize, (TILT_SETTLE_S / t).round() as usize);
+    let (mut max, mut sq) = ([0.0f64; LANES], [0.0; LANES]);
+    for k in 0..n {
+        let warm = warm_up_k(dt_k, k as f64 * t);
+        let readings = std::array::from_fn(|l| {
+            arrays[l].set_temperature_offset(warm).expect("a finite temperature");
+            arrays[l].sample(&f)
+        });
+        let e = est.step_simd(&pack_readings(&readings));
+        if k >= settle {
+            let z = e.attitude_wb.inverse_transform_vector(&nalgebra::Vector3::z());
+            for l in 0..LANES {
+                let a = lane3(&z, l).angle(&up).to_degrees();
+                max[l] = if a.is_nan() || a > max[l] { a } else { max[l] };
+                sq[l] += a * a;
+            }
+        }
+    }
+    std::array::from_fn(|l| (max[l], (sq[l] / (n - settle) as f64).sqrt()))
 }
 
 #[cfg(test)]

@@ -19,7 +19,7 @@ pub struct McResult {
 }
 
 /// Tilt runs at rest through the drift-bounded estimator: one run of [`TILT_RUN_S`](super::TILT_RUN_S) per
-/// orientation of [`TILT_ORIENTATIONS`](super::TILT_ORIENTATIONS), started from the true state, tilt error (angle between
+/// orientation of [`TILT_ORIENTATIONS`](super::TILT_ORIENTATIONS) and unit, started from the true state, tilt error (angle between
 /// estimated and true Z_W in {B}, as R-DRIFT-REST) after [`TILT_SETTLE_S`](super::TILT_SETTLE_S).
 #[derive(Clone, Debug, PartialEq)]
 pub struct TiltSim {
@@ -28,4 +28,10 @@ pub struct TiltSim {
     /// Worst over the orientations, deg.
     pub max_deg: f64,
     pub rms_deg: f64,
+    /// The units of the part run ([`BIAS_UNITS`](super::BIAS_UNITS)), calibrated at turn-on.
+    pub units: Vec<u64>,
+    /// Per orientation, per unit: (max, RMS), deg (`per_orientation_deg` is their worst).
+    pub per_unit_deg: Vec<Vec<(f64, f64)>>,
+    /// The warm-up since the calibration, K.
+    pub temperature_change_k: f64,
 }

@@ -3,6 +3,7 @@
 
 use super::DesignSpec;
 use super::TILT_RUN_S;
+use super::bias::DESIGN_TEMPERATURE_CHANGE_K;
 use super::candidate::{Design, PAPER_INDEX, paper_design};
 use super::constraints::Constraints;
 use super::monte_carlo::{McSettings, monte_carlo, monte_carlo_with, tilt_runs};
@@ -63,7 +64,7 @@ pub fn recommend(designs: &[Design], candidates: &[usize], c: &Constraints) -> O
 /// Monte Carlo and tilt runs of design number `index` (in place).
 fn confirm(d: &mut Design, index: usize, mc: &McSettings) {
     d.monte_carlo = Some(monte_carlo(d, index, mc));
-    d.tilt_sim = Some(tilt_runs(d, index, TILT_RUN_S));
+    d.tilt_sim = Some(tilt_runs(d, index, TILT_RUN_S, DESIGN_TEMPERATURE_CHANGE_K));
 }
 
 /// Sweep, Pareto set, Monte Carlo and tilt runs of the candidates and of the paper's design,
@@ -89,7 +90,7 @@ pub fn study(c: &Constraints, mc: &McSettings, max_mc: usize) -> Study {
         PAPER_INDEX,
         &paper_mc,
     ));
-    paper.tilt_sim = Some(tilt_runs(&paper, PAPER_INDEX, TILT_RUN_S));
+    paper.tilt_sim = Some(tilt_runs(&paper, PAPER_INDEX, TILT_RUN_S, DESIGN_TEMPERATURE_CHANGE_K));
     for &i in &candidates {
         confirm(&mut designs[i], i, mc);
     }
