@@ -30,9 +30,12 @@ const SETTLE_S: f64 = 10.0;
 const SEED: u64 = 1;
 
 fn designs() -> Vec<(&'static str, DesignPoint)> {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../verification/recommended_design.json");
-    let spec: DesignSpec = serde_json::from_str(&std::fs::read_to_string(path).expect("the checked-in design"))
-        .expect("a design spec");
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../verification/recommended_design.json"
+    );
+    let spec: DesignSpec =
+        serde_json::from_str(&std::fs::read_to_string(path).expect("the checked-in design")).expect("a design spec");
     let mut previous = spec.clone();
     previous.id = "d80-l110 (previous)".into();
     previous.positions_m[2][2] = 0.08;
@@ -103,7 +106,11 @@ fn run(d: &DesignPoint, p: &AccelParams, learning: bool, seconds: f64) -> Run {
         totals[w] += 1.0;
         counts[w] += f64::from(u8::from(rest));
         if time >= SETTLE_S {
-            let a = e.attitude_wb.inverse_transform_vector(&Vector3::z()).angle(&Vector3::z()).to_degrees();
+            let a = e
+                .attitude_wb
+                .inverse_transform_vector(&Vector3::z())
+                .angle(&Vector3::z())
+                .to_degrees();
             max = max.max(a);
             sq += a * a;
             m += 1.0;

@@ -291,7 +291,10 @@ const README_MAX_LINES: usize = 300;
 #[test]
 fn readme_is_a_guide_of_at_most_300_lines() {
     let n = read("README.md").lines().count();
-    assert!(n <= README_MAX_LINES, "README.md has {n} lines, more than {README_MAX_LINES}");
+    assert!(
+        n <= README_MAX_LINES,
+        "README.md has {n} lines, more than {README_MAX_LINES}"
+    );
 }
 
 /// The position of a work-history reference ("issue 13", "issue #13", "issues 12") in `text`.
@@ -326,7 +329,9 @@ fn no_issue_numbers_in_code_or_docs() {
     let mut found = Vec::new();
     // This file holds the examples the finder is tested on.
     for f in files.lines().filter(|f| *f != "crates/xtask/tests/docs.rs") {
-        let Ok(text) = std::fs::read_to_string(root().join(f)) else { continue };
+        let Ok(text) = std::fs::read_to_string(root().join(f)) else {
+            continue;
+        };
         for (n, line) in text.lines().enumerate() {
             if issue_number(line).is_some() {
                 found.push(format!("{f}:{}: {}", n + 1, line.trim()));
