@@ -19,6 +19,8 @@ use std::f64::consts::PI;
 /// Seed base of the design Monte Carlo; run `r` of design number `i` is seeded
 /// `SEED_DESIGN_MC + (i << 20) + r`.
 pub const SEED_DESIGN_MC: u64 = 0xD351_0000_0000;
+/// Step of the warm-up in the tilt runs, s.
+pub const WARM_UP_STEP_S: f64 = 0.01;
 /// Seed base of the tilt runs; orientation `o` of design number `i` is seeded
 /// `SEED_DESIGN_TILT + (i << 4) + o`.
 pub const SEED_DESIGN_TILT: u64 = 0xD352_0000_0000;
@@ -142,7 +144,7 @@ pub const TILT_ORIENTATIONS: [(&str, f64, f64, f64); 4] = [
 /// [`TILT_RUN_S`](super::TILT_RUN_S): per orientation of [`TILT_ORIENTATIONS`], the units
 /// [`BIAS_UNITS`] of the design's part ([`Part::datasheet_params`](crate::sensor::catalogue::Part::datasheet_params)),
 /// calibrated at turn-on ([`calibrated_unit`]) and warming by `temperature_change_k` over the
-/// run ([`warm_up_k`], [`AccelerometerArray::set_temperature_offset`] per sample), one per lane
+/// run ([`warm_up_k`], [`AccelerometerArray::set_temperature_offset`] every [`WARM_UP_STEP_S`]), one per lane
 /// of one four-lane estimator, the product default started from the true state. Unit lane `l`
 /// of orientation `o` is seeded `SEED_DESIGN_TILT + (index << 4) + 4 o + l`.
 pub fn tilt_runs(d: &Design, index: usize, duration_s: f64, temperature_change_k: f64) -> TiltSim {
@@ -186,12 +188,18 @@ fn tilt_run_units(d: &Design, index: usize, o: usize, duration_s: f64, dt_k: f64
     let up = q.inverse_transform_vector(&nalgebra::Vector3::z());
     let (n, settle) = ((duration_s / t).round() as usize, (TILT_SETTLE_S / t).round() as usize);
     let (mut max, mut sq) = ([0.0f64; LANES], [0.0; LANES]);
+    // The temperature is set every WARM_UP_STEP_S, piecewise constant: within dT T_w / tau_w
+    // of the warm-up (8e-4 K at 5 K, 10 ms, 60 s: 8e-7 m/s^2 at the ADXL355's 1e-4/K x 1 g).
+    // Set every sample, rebuilding the sensor rows took about 40 % of the run.
+    let stride = ((WARM_UP_STEP_S / t).round() as usize).max(1);
     for k in 0..n {
-        let warm = warm_up_k(dt_k, k as f64 * t);
-        let readings = std::array::from_fn(|l| {
-            arrays[l].set_temperature_offset(warm).expect("a finite temperature");
-            arrays[l].sample(&f)
-        });
+        if k % stride == 0 {
+            let warm = warm_up_k(dt_k, k as f64 * t);
+            for a in arrays.iter_mut() {
+                a.set_temperature_offset(warm).expect("a finite temperature");
+            }
+        }
+        let readings = std::array::from_fn(|l| arrays[l].sample(&f));
         let e = est.step_simd(&pack_readings(&readings));
         if k >= settle {
             let z = e.attitude_wb.inverse_transform_vector(&nalgebra::Vector3::z());
