@@ -2,8 +2,8 @@
 //! depends only on its parameters (the Wiener predictor's filters, the supervisor's noise
 //! integral) is computed once per parameter set, because an FMU is instantiated, reset and
 //! restored again and again with the same parameters, and an ensemble builds thousands of
-//! cancellers alike. Only construction touches a memo, never a step. [`release_memos`] frees
-//! them (a shared library about to be unloaded).
+//! cancellers alike. Only construction touches a memo, never a step. [`super::release_memos`]
+//! frees them (a shared library about to be unloaded).
 
 use std::sync::Mutex;
 
@@ -35,17 +35,9 @@ impl<T: Clone> Memo<T> {
     }
 
     /// Drop every value and the memo's own buffer.
-    fn clear(&self) {
+    pub(crate) fn clear(&self) {
         drop(std::mem::take(&mut *self.0.lock().unwrap_or_else(|e| e.into_inner())));
     }
-}
-
-/// Free every memo of the tremor module (the statics of a shared library go with it when it is
-/// unloaded, so what they hold would be lost memory). Objects already built keep their designs;
-/// later constructions design anew, with the same values.
-pub fn release_memos() {
-    super::wiener::DESIGNS.clear();
-    super::supervisor::UNIT_NOISE.clear();
 }
 
 #[cfg(test)]

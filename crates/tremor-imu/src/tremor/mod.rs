@@ -37,10 +37,18 @@ pub mod wiener;
 pub use bank::{BandGrid, MAX_BINS};
 pub use bmflc::{Bmflc, BmflcConfig, BmflcState};
 pub use kalman::{BmflcKf, BmflcKfConfig, BmflcKfState};
-pub use memo::release_memos;
 pub use supervisor::{Supervisor, SupervisorConfig, SupervisorState};
 pub use wflc::*;
 pub use wiener::{Wiener, WienerConfig, WienerState};
+
+/// Free every design memo of the tremor module ([`memo`]): the Wiener predictor's filters and
+/// the supervisor's noise integral. For a shared library about to be unloaded (its statics go
+/// with it, so what they hold would be lost memory); objects already built keep their designs,
+/// later constructions design anew, with the same values.
+pub fn release_memos() {
+    wiener::DESIGNS.clear();
+    supervisor::UNIT_NOISE.clear();
+}
 
 /// Why a tremor estimator could not be built.
 #[derive(Clone, Debug, PartialEq)]
