@@ -5,7 +5,9 @@
 //! half of a run and scored on the second, the FIR of `taps` taps gives the attenuation no such
 //! canceller of that length beats on that run, up to the fit's own estimation error (N.
 //! Wiener 1949; the FIR normal equations `R w = p` with `R` the Toeplitz autocorrelation of
-//! `u` and `p` its cross-correlation with the target, solved by Cholesky).
+//! `u` and `p` its cross-correlation with the target, solved by Cholesky). Where the error is
+//! scored in a band, the fit belongs on the band-limited pair and the taps on the unfiltered
+//! input ([`CausalBound::predict`]).
 //!
 //! Also here: the band power of a record by Welch's method (P. D. Welch, IEEE Trans. Audio
 //! Electroacoust. 15(2), 1967; Hann window, 50 % overlap), from the DFT bins of the band only.
@@ -27,6 +29,12 @@ pub struct CausalBound {
 /// Fit the FIR of `taps` taps from `input` to `target` `ahead` samples later on the first
 /// half of the records, and predict the second half. `None` for records too short or a
 /// normal matrix that is not positive definite.
+///
+/// The normal equations are those of the first half with zero outside it (the
+/// autocorrelation method: J. Makhoul, "Linear prediction: a tutorial review", Proc. IEEE
+/// 63(4), 1975): `R` and `p` from the same samples, so that a target the input explains
+/// exactly is fitted exactly even where `R` is ill-conditioned, as it is for a band-limited
+/// input; `R` is Toeplitz and positive definite.
 pub fn causal_fir(input: &[f64], target: &[f64], taps: usize, ahead: usize) -> Option<CausalBound> {
     let n = input.len().min(target.len());
     let half = n / 2;
@@ -37,31 +45,49 @@ pub fn causal_fir(input: &[f64], target: &[f64], taps: usize, ahead: usize) -> O
     let r: Vec<f64> = (0..taps)
         .map(|l| fit[l..].iter().zip(fit).map(|(a, b)| a * b).sum())
         .collect();
-    let rows = taps - 1..half - ahead;
     let p: Vec<f64> = (0..taps)
-        .map(|i| rows.clone().map(|k| input[k - i] * target[k + ahead]).sum())
+        .map(|i| fit.iter().zip(&target[i + ahead..half]).map(|(a, b)| a * b).sum())
         .collect();
     let rm = DMatrix::from_fn(taps, taps, |i, j| {
         r[i.abs_diff(j)] * if i == j { 1.0 + 1e-9 } else { 1.0 }
     });
     let w = rm.cholesky()?.solve(&DVector::from_vec(p));
-    let from = half;
-    let prediction = (from..n)
-        .map(|t| {
-            let k = t as isize - ahead as isize;
-            (0..taps)
-                .filter_map(|i| {
-                    let j = k - i as isize;
-                    (j >= 0).then(|| w[i] * input[j as usize])
-                })
-                .sum()
-        })
-        .collect();
-    Some(CausalBound {
+    let mut b = CausalBound {
         taps: w.iter().copied().collect(),
-        from,
-        prediction,
-    })
+        from: half,
+        prediction: Vec::new(),
+    };
+    b.prediction = b.predict(&input[..n], ahead, half);
+    Some(b)
+}
+
+impl CausalBound {
+    /// The taps applied to `input`: the prediction `sum_i w_i u(t - ahead - i)` of the target
+    /// at every `t` in `from..input.len()`, samples before the record taken as 0.
+    ///
+    /// This is what lets the FIR be fitted on one pair of records and applied to another: fitted
+    /// on `B u` and `B x`, `B` a linear time-invariant filter (the band a metric scores), the
+    /// least-squares taps minimise `|B (x - F u)|^2`, since `B` and the FIR `F` commute; applied
+    /// here to the unfiltered `u`, they give the causal prediction `F u` whose error `x - F u` is
+    /// least in that band (the Wiener filter for a band-weighted error: N. Wiener 1949; the
+    /// commuting of linear time-invariant systems, A. V. Oppenheim and R. W. Schafer,
+    /// Discrete-Time Signal Processing, 3rd ed. 2010, sec. 2.4). `F` stays causal in `u`
+    /// whatever `B` is, zero-phase included.
+    pub fn predict(&self, input: &[f64], ahead: usize, from: usize) -> Vec<f64> {
+        (from..input.len())
+            .map(|t| {
+                let k = t as isize - ahead as isize;
+                self.taps
+                    .iter()
+                    .enumerate()
+                    .filter_map(|(i, w)| {
+                        let j = k - i as isize;
+                        (j >= 0).then(|| w * input[j as usize])
+                    })
+                    .sum()
+            })
+            .collect()
+    }
 }
 
 /// One-sided power of `x` in `[lo_hz, hi_hz]` by Welch's method (Hann, `segment` samples,
@@ -132,6 +158,24 @@ mod tests {
             .map(|(p, t)| (p - t).abs())
             .fold(0.0, f64::max);
         assert!(err < 0.05, "{err}");
+    }
+
+    /// `predict` applies the taps as the fit's own prediction does, and to any other record: a
+    /// delay of 2 applied to a ramp from sample 10 on is the ramp 2 samples later, 0 before it.
+    #[test]
+    fn predict_applies_the_taps() {
+        let b = CausalBound {
+            taps: vec![0.0, 0.0, 1.0],
+            from: 0,
+            prediction: Vec::new(),
+        };
+        let u: Vec<f64> = (0..20).map(|k| k as f64).collect();
+        let p = b.predict(&u, 3, 10);
+        assert_eq!(p.len(), 10);
+        for (k, v) in p.iter().enumerate() {
+            assert_eq!(*v, (10 + k - 5) as f64);
+        }
+        assert_eq!(b.predict(&u, 3, 0)[..5], [0.0; 5]);
     }
 
     /// A 10 Hz tone of amplitude A has the band power A^2 / 2 in 6-16 Hz and none in 30-40 Hz.
