@@ -2,8 +2,9 @@
 //! [`crate::requirements::cancel::chain`] on every member of
 //! `TremorEnsemble::standard` (seeds x Q {3, 5, 10} x f0 {7, 9, 11} Hz) per sensor preset,
 //! its attenuation over the second half of each run beside the causal bound of the same run
-//! (`tremor::bound::causal_fir`: the FIR from the estimator's output to the true tip tremor in
-//! {B} [`BOUND_AHEAD`] samples ahead, fitted on the first half, scored on the second). Members
+//! ([`crate::requirements::cancel::bound`]: the FIR from the estimator's output to the true tip
+//! tremor in {B} [`BOUND_AHEAD`] samples ahead, fitted in the scoring band on the first half,
+//! scored on the second). Members
 //! run in parallel; each result depends on its member and sensor only, not on the thread count.
 
 use crate::evidence::verdict::{Acceptance, Bound};
@@ -11,18 +12,16 @@ use crate::evidence::{Method, fmt};
 use crate::fmu::results::FmuEnsembleMember;
 use crate::numerics::stats::{Interval, mean_interval};
 use crate::requirements::Ctx;
+use crate::requirements::cancel::bound;
+pub use crate::requirements::cancel::bound::BOUND_TAPS;
 use crate::requirements::cancel::chain::{self as cancel, ChainConfig, ChainOutput, Input, Motion, Sensor};
 use crate::requirements::cancel::native::ID;
-use nalgebra::Vector3;
 use rayon::prelude::*;
 use tremor_imu::estimator::EstimatorConfig;
 use tremor_imu::kinematics::{EnsembleMember, NarrowbandComponent, StochasticTremorConfig, Trajectory, TremorEnsemble};
-use tremor_imu::tremor::bound::causal_fir;
 
 /// X_W RMS of the members' tremor, m (0.7x on Y_W, 0.2x on Z_W).
 pub const RMS_X_M: f64 = 12e-6;
-/// Taps of the bound's FIR.
-pub const BOUND_TAPS: usize = 300;
 /// The bound predicts the tremor this many samples after the input (the canceller's horizon
 /// `round((T + lead) / T)` for the manipulator's 2.23 ms).
 pub const BOUND_AHEAD: usize = 3;
@@ -84,19 +83,7 @@ pub fn score_ahead(o: &ChainOutput, ahead: usize) -> Scored {
         cancel::band_rms3(&o.tremor_w, from),
         cancel::band_rms3(&o.residual_w(), from),
     );
-    let mut res = vec![Vector3::zeros(); n];
-    for a in 0..3 {
-        let u: Vec<f64> = o.band_b.iter().map(|v| v[a]).collect();
-        let x: Vec<f64> = o.truth_b.iter().map(|v| v[a]).collect();
-        if let Some(b) = causal_fir(&u, &x, BOUND_TAPS, ahead) {
-            for (k, p) in b.prediction.iter().enumerate() {
-                res[b.from + k][a] = x[b.from + k] - p;
-            }
-        } else {
-            res[from..].iter_mut().for_each(|r| r[a] = f64::NAN);
-        }
-    }
-    let bound_db = cancel::attenuation_db(cancel::band_rms3(&o.truth_b, from), cancel::band_rms3(&res, from));
+    let bound_db = bound::bound_db(o, ahead);
     let mean_gain = o.gain[from..].iter().map(|g| g.mean()).sum::<f64>() / (n - from) as f64;
     Scored {
         attenuation_db,

@@ -11,16 +11,18 @@
 //!
 //! The cases: the tonal scenario and the replayed recording per preset, the safety scenarios
 //! with the paper sensor, and members of R-CANCEL's stochastic ensemble per preset
-//! ([`crate::requirements::cancel::ensemble::fmu_members`]), each member scored from the FMUs'
-//! outputs (actuator, {B} tremor estimate, supervisor gain) as natively, its bound at the FMU
-//! chain's horizon ([`crate::requirements::cancel::ensemble::bound_ahead`]). The noise-free
-//! preset is `cancel.noise_scale` 0 ([`Sensor::canceller_noise_scale`]).
+//! ([`crate::requirements::cancel::ensemble::fmu_members`]). The tonal, replay and member runs
+//! are each scored from the FMUs' outputs (actuator, {B} tremor estimate, supervisor gain) as
+//! an ensemble member is natively ([`ensemble::score_ahead`]): the attenuation over the second
+//! half beside the causal bound of the same FMU run, at the FMU chain's horizon
+//! ([`crate::requirements::cancel::ensemble::bound_ahead`]). The noise-free preset is
+//! `cancel.noise_scale` 0 ([`Sensor::canceller_noise_scale`]).
 
 use crate::fmu::fmi_crate::{self, Columns, Job};
 use crate::fmu::jobs::{built_fmus, compare, readings_columns, run_python};
 use crate::fmu::results::{FmuCheck, FmuEnsembleMember, FmuFigure, FmuResults};
 use crate::requirements::cancel::chain::{self as cancel, ChainConfig, ChainOutput, Motion, Sensor};
-use crate::requirements::cancel::{ensemble, replay, safe};
+use crate::requirements::cancel::{bound, ensemble, replay, safe};
 use crate::run::config::RunConfig;
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 use rayon::prelude::*;
@@ -306,8 +308,8 @@ fn stages(
     for (label, est, _) in pairs {
         for (i, c) in cases.iter().enumerate() {
             let (mut job, mut core) = estimator_job(est, c.sensor, &mirrors[i].0, &mirrors[i].1);
-            if matches!(c.kind, Kind::Ensemble(_)) {
-                // The bound's input and the supervisor's gain, for the member's score.
+            if !matches!(c.kind, Kind::Safe(..)) {
+                // The bound's input and the supervisor's gain, for the run's score.
                 job.outputs.extend(names(ESTIMATE_B));
                 job.outputs.extend(names(GAIN_B));
                 core.extend(vec_columns(ESTIMATE_B, &mirrors[i].1.band_b));
@@ -400,43 +402,52 @@ fn run_batch(
         let disp = vectors(&s.got[1][k], "actuator.displacement_b")?;
         let act: Vec<Vector3<f64>> = (0..m.tremor_w.len()).map(|j| m.body[j].attitude_wb * disp[j]).collect();
         let quantity = format!("{what}, through the {label} TremorImuEstimator and Manipulator FMUs");
-        let figure = |id: String, requirement: &str, value: f64| FmuFigure {
+        let figure = |id: String, requirement: &str, quantity: String, value: f64| FmuFigure {
             id,
             requirement: requirement.into(),
-            quantity: quantity.clone(),
+            quantity,
             value,
             unit: "dB".into(),
             ci95: None,
+        };
+        // The run's score from the FMUs' outputs: the actuator, the estimator's {B} output and
+        // the supervisor's gain; the truth of the mirror.
+        let score = |act: Vec<Vector3<f64>>| -> Result<ensemble::Scored, String> {
+            let o = ChainOutput {
+                actuator_w: act,
+                band_b: vectors(&s.got[0][k], ESTIMATE_B)?,
+                gain: vectors(&s.got[0][k], GAIN_B)?,
+                ..m.clone()
+            };
+            Ok(ensemble::score_ahead(&o, ensemble::bound_ahead(c)))
         };
         match case.kind {
             Kind::Safe(scenario, _) => {
                 let (change, _) = safe::change_db(&m.tremor_w, &act, crate::run::scenario::T_S);
                 let id = format!("cancel_safe.fmu.{label}.{}.{scenario}.change_db", case.sensor.key());
-                r.figures.push(figure(id, safe::ID, change));
+                r.figures.push(figure(id, safe::ID, quantity, change));
             }
             Kind::Tonal | Kind::Replay => {
-                let start = (cancel::SETTLE_S / crate::run::scenario::T_S).round() as usize;
-                let residual: Vec<Vector3<f64>> = m.tremor_w.iter().zip(&act).map(|(a, b)| a + b).collect();
-                let a = cancel::attenuation_db(
-                    cancel::band_rms3(&m.tremor_w, start),
-                    cancel::band_rms3(&residual, start),
-                );
+                let sc = score(act)?;
                 let id = match case.kind {
-                    Kind::Tonal => format!("cancel.fmu.{label}.{}.attenuation", case.sensor.key()),
-                    _ => format!("cancel_replay.fmu.{label}.{}.attenuation", case.sensor.key()),
+                    Kind::Tonal => format!("cancel.fmu.{label}.{}", case.sensor.key()),
+                    _ => format!("cancel_replay.fmu.{label}.{}", case.sensor.key()),
                 };
-                r.figures.push(figure(id, req, a));
+                r.figures.push(figure(
+                    format!("{id}.attenuation"),
+                    req,
+                    format!("{quantity}: {}", bound::ATTENUATION),
+                    sc.attenuation_db,
+                ));
+                r.figures.push(figure(
+                    format!("{id}.bound"),
+                    req,
+                    format!("{quantity}: {}", bound::BOUND),
+                    sc.bound_db,
+                ));
             }
             Kind::Ensemble(member) => {
-                // The member's score from the FMUs' outputs: the actuator, the estimator's {B}
-                // output and the supervisor's gain; the truth of the mirror.
-                let o = ChainOutput {
-                    actuator_w: act,
-                    band_b: vectors(&s.got[0][k], ESTIMATE_B)?,
-                    gain: vectors(&s.got[0][k], GAIN_B)?,
-                    ..m.clone()
-                };
-                let sc = ensemble::score_ahead(&o, ensemble::bound_ahead(c));
+                let sc = score(act)?;
                 r.cancel_ensemble.push(FmuEnsembleMember {
                     fmi: label.clone(),
                     sensor: case.sensor.key().into(),

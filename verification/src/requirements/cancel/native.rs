@@ -11,7 +11,7 @@ use crate::evidence::{Method, fmt};
 use crate::numerics::signal::{Welch, sine_fit};
 use crate::numerics::stats::nan_max;
 use crate::requirements::cancel::chain::{self as cancel, ChainConfig, ChainOutput, Input, Sensor};
-use crate::requirements::cancel::ensemble;
+use crate::requirements::cancel::{bound, ensemble};
 use crate::requirements::{AXES, Ctx};
 use crate::run::scenario::*;
 use nalgebra::{Complex, UnitQuaternion, Vector3};
@@ -208,7 +208,7 @@ pub(crate) fn cancel(cx: &mut Ctx) {
     for key in ["paper", "adxl355", "ideal", "truth"] {
         att.insert(key, sensor_figures(cx, key, &runs, s, n, tremor_rms, &mut findings));
     }
-    let tonal_bounds = tonal_verdict(cx, &runs, &mut acc, &mut findings);
+    tonal_verdict(cx, &runs, &mut acc, &mut findings);
     ensemble::evaluate(cx, &mut acc, &mut findings);
 
     // The causes of the residual, per sensor: the noise the canceller passes at rest, the
@@ -257,30 +257,22 @@ pub(crate) fn cancel(cx: &mut Ctx) {
 
     robustness(cx, &runs, (s, n), worst, &mut acc, &mut findings);
 
-    // Through the FMUs (fmu_cancel): the same chain stage by stage.
+    // Through the FMUs (fmu_cancel): the same chain stage by stage, scored as natively over the
+    // second half against the bound of the same FMU run.
     if let Some(f) = cx.fmu {
-        for fig in f
-            .figures
-            .iter()
-            .filter(|x| x.requirement == ID && x.id.starts_with("cancel.fmu.") && x.id.ends_with(".attenuation"))
-        {
+        for (fig, run, att, bound) in bound::scored_runs(&f.figures, ID, "cancel.fmu.") {
             let Some(k) = Sensor::position_in_id(&fig.id) else {
                 acc.fmu(format!("{}: sensor preset", fig.id), None, Bound::Above(0.0));
                 continue;
             };
-            let bound = tonal_bounds[k];
             acc.fmu(
-                format!("{}: tonal scenario, attenuation, dB", fig.quantity),
-                fig.value,
+                format!("{run}: tonal scenario, attenuation over the second half, dB"),
+                att,
                 Bound::Above(tonal_floor_db(Sensor::ALL[k])),
             );
             acc.fmu(
-                format!(
-                    "{}: tonal scenario, shortfall from the native causal bound {} dB, dB",
-                    fig.quantity,
-                    fmt(bound)
-                ),
-                bound - fig.value,
+                format!("{run}: tonal scenario, shortfall from the causal bound of the same run, dB"),
+                bound - att,
                 Bound::Below(2.0),
             );
         }
@@ -432,16 +424,9 @@ fn tonal_floor_db(sensor: Sensor) -> f64 {
 }
 
 /// The tonal scenario's verdict per preset: the attenuation over the second half beside the
-/// causal bound of the same run ([`ensemble::score`]); returns the bounds per preset of
-/// [`Sensor::ALL`], dB.
-fn tonal_verdict(
-    cx: &mut Ctx,
-    runs: &BTreeMap<String, ChainOutput>,
-    acc: &mut Acceptance,
-    findings: &mut Vec<String>,
-) -> [f64; 3] {
-    let mut bounds = [f64::NAN; 3];
-    for (k, sensor) in Sensor::ALL.into_iter().enumerate() {
+/// causal bound of the same run ([`ensemble::score`]).
+fn tonal_verdict(cx: &mut Ctx, runs: &BTreeMap<String, ChainOutput>, acc: &mut Acceptance, findings: &mut Vec<String>) {
+    for sensor in Sensor::ALL {
         let (key, label) = (sensor.key(), sensor.label());
         let sc = ensemble::score(&runs[key]);
         cx.b.fig(
@@ -482,9 +467,7 @@ fn tonal_verdict(
             fmt(short),
             fmt(sc.mean_gain)
         ));
-        bounds[k] = sc.bound_db;
     }
-    bounds
 }
 
 /// Robustness: the tremor stops, the tremor jumps from 8 to 12 Hz, the hand at rest.

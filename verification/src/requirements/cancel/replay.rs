@@ -2,33 +2,28 @@
 //! (`fmu/resources/recordings/`, `kinematics::Replay` with the FMU's default replay
 //! parameters), per sensor preset, beside the causal bound of the same run
 //! ([`crate::requirements::cancel::ensemble::score`]). A recording has no separate tremor: the
-//! truth is the tip's displacement, and the bound's target its part above 1.5 Hz (the band-pass
-//! [`TARGET_BAND`] run forward and backward, zero phase, within 0.1 % in 6-16 Hz), so that the
-//! least-squares fit is not spent on millimetres of voluntary motion.
+//! truth is the tip's displacement, millimetres of voluntary motion included. The bound's target
+//! is that truth as it is, with no pre-filter of its own: the bound is fitted on the
+//! zero-phase 6-16 Hz band of input and target ([`crate::requirements::cancel::bound`]), so the
+//! least squares spend nothing on the voluntary motion, and its residual is scored in 6-16 Hz as
+//! the attenuation is, on the same unfiltered truth.
 
 use crate::evidence::verdict::{Acceptance, Bound};
 use crate::evidence::{Method, fmt};
 use crate::requirements::Ctx;
 use crate::requirements::cancel::chain::{self as cancel, ChainConfig, ChainOutput, Input, Sensor};
-use crate::requirements::cancel::ensemble;
+use crate::requirements::cancel::{bound, ensemble};
 use crate::run::scenario::T_S;
 use nalgebra::Vector3;
 use rayon::prelude::*;
 use std::path::PathBuf;
 use std::sync::OnceLock;
 use tremor_imu::estimator::EstimatorConfig;
-use tremor_imu::filter::{BandPass, BandPassConfig, BandPassState};
 use tremor_imu::kinematics::{BodyState, Replay, ReplayConfig, Trajectory};
 
 pub(crate) const ID: &str = "R-CANCEL-REPLAY";
 /// The recording, relative to the repository.
 pub const RECORDING: &str = "fmu/resources/recordings/synthetic_physiological_tremor.csv";
-/// The band of the bound's target, Hz.
-pub const TARGET_BAND: BandPassConfig = BandPassConfig {
-    highpass_hz: 1.5,
-    lowpass_hz: 100.0,
-};
-
 pub fn recording_path() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..").join(RECORDING)
 }
@@ -54,27 +49,9 @@ pub(crate) fn replay_motion(t: f64) -> (BodyState, Vector3<f64>) {
     (s, p)
 }
 
-/// `x` through [`TARGET_BAND`] forward and backward.
-fn zero_phase(x: &[Vector3<f64>]) -> Vec<Vector3<f64>> {
-    let bp = BandPass::new(&TARGET_BAND, T_S);
-    let mut out = x.to_vec();
-    for a in 0..3 {
-        let mut s = BandPassState::default();
-        for v in out.iter_mut() {
-            v[a] = bp.run(&mut s, v[a]);
-        }
-        let mut s = BandPassState::default();
-        for v in out.iter_mut().rev() {
-            v[a] = bp.run(&mut s, v[a]);
-        }
-    }
-    out
-}
-
-/// Score a replay run: the bound's target is the zero-phase band of the truth.
-pub fn score(mut o: ChainOutput) -> ensemble::Scored {
-    o.truth_b = zero_phase(&o.truth_b);
-    ensemble::score(&o)
+/// Score a replay run as an ensemble member is scored.
+pub fn score(o: &ChainOutput) -> ensemble::Scored {
+    ensemble::score(o)
 }
 
 pub(crate) fn replay_requirement(cx: &mut Ctx) {
@@ -99,13 +76,11 @@ pub(crate) fn replay_requirement(cx: &mut Ctx) {
                 duration_s: duration,
                 ..ChainConfig::native(s, Input::Estimator)
             };
-            (s, score(cancel::run(&cfg, &replay_motion)))
+            (s, score(&cancel::run(&cfg, &replay_motion)))
         })
         .collect();
-    let mut bounds = [f64::NAN; 3];
-    for (k, (sensor, sc)) in rows.into_iter().enumerate() {
+    for (sensor, sc) in rows {
         let (key, label) = (sensor.key(), sensor.label());
-        bounds[k] = sc.bound_db;
         for (k, what, v) in [
             (
                 "attenuation",
@@ -166,25 +141,22 @@ pub(crate) fn replay_requirement(cx: &mut Ctx) {
             fmt(sc.mean_gain)
         ));
     }
+    // Through the FMUs: scored as natively over the second half against the bound of the same
+    // FMU run.
     if let Some(f) = cx.fmu {
-        for fig in f.figures.iter().filter(|x| x.requirement == ID) {
-            let Some(k) = Sensor::position_in_id(&fig.id) else {
+        for (fig, run, att, bound) in bound::scored_runs(&f.figures, ID, "cancel_replay.fmu.") {
+            if Sensor::position_in_id(&fig.id).is_none() {
                 acc.fmu(format!("{}: sensor preset", fig.id), None, Bound::Above(0.0));
                 continue;
-            };
-            let bound = bounds[k];
+            }
             acc.fmu(
-                format!("{}: attenuation from 10 s, dB", fig.quantity),
-                fig.value,
+                format!("{run}: attenuation over the second half, dB"),
+                att,
                 Bound::Above(0.0),
             );
             acc.fmu(
-                format!(
-                    "{}: shortfall from the native bound {} dB, dB",
-                    fig.quantity,
-                    fmt(bound)
-                ),
-                bound - fig.value,
+                format!("{run}: shortfall from the causal bound of the same run, dB"),
+                bound - att,
                 Bound::Below(2.0),
             );
         }
@@ -209,15 +181,12 @@ mod tests {
                 duration_s: d,
                 ..ChainConfig::native(s, Input::Estimator)
             };
-            let o = cancel::run(&cfg, &replay_motion);
-            let raw = ensemble::score(&o);
-            let sc = score(o);
+            let sc = score(&cancel::run(&cfg, &replay_motion));
             eprintln!(
-                "{}: {:.2} dB, bound {:.2} dB (on the unfiltered truth {:.2} dB), gain {:.2}",
+                "{}: {:.2} dB, bound {:.2} dB, gain {:.2}",
                 s.label(),
                 sc.attenuation_db,
                 sc.bound_db,
-                raw.bound_db,
                 sc.mean_gain
             );
         }
