@@ -13,8 +13,11 @@ named below. Two tables, printed as Markdown (run `cargo xtask fmu` first):
    ADXL-202E, TremorImu's default). Beside it the causal linear bound on the same run: per axis
    of {B}, the least-squares FIR of `TAPS` taps from estimate.tremor_tip_displacement_b to the
    true tip tremor in {B} `AHEAD` samples later, fitted on the first half of the analysed window
-   and scored on the second (tremor_imu::tremor::bound, done here in numpy); the target is
-   band-limited to 1.5-100 Hz first (zero-phase), as R-CANCEL-REPLAY's bound does.
+   and scored on the second, as R-CANCEL's bound is (verification's requirements::cancel::bound,
+   done here in numpy): fitted on both records through the 6-16 Hz band-pass run forward and
+   backward (zero phase), its taps applied to the unfiltered estimate, the residual scored in
+   6-16 Hz. The band-pass and the FIR commute, so the fit minimises the in-band error the
+   attenuation is scored on, and the FIR stays causal in the estimate.
 2. Bias at rest: scenario 0 (level, Z_B up), the paper's white noise plus a constant residual
    bias per channel drawn once in +-B (numpy seed 7), 60 s, figures after 10 s: tilt error max
    and RMS, body-rate estimate RMS per axis, and the 8-12 Hz RMS of the tremor output in {B}.
@@ -143,23 +146,55 @@ def rotate_w_to_b(q, v):
     return np.einsum("jik,kj->ki", r, v)
 
 
-def band_limited(x, f1=1.5, f2=100.0):
-    """`x` through an ideal zero-phase band-pass (FFT mask): the bound's target, so that the
-    voluntary motion (of the replay, whose truth.tip_tremor_w is the whole tip motion) does not
-    dominate the least-squares fit."""
-    f = np.fft.rfftfreq(len(x), H)
-    return np.fft.irfft(np.fft.rfft(x) * ((f >= f1) & (f <= f2)), len(x))
+def biquad(f_hz, q, highpass):
+    """A Butterworth-type section of quality factor q, corner prewarped to f_hz (bilinear
+    transform; tremor_imu::filter::Biquad::design): (b0, b1, b2), (a1, a2)."""
+    k = np.tan(np.pi * f_hz * H)
+    norm = 1.0 / (1.0 + k / q + k * k)
+    a = (2.0 * (k * k - 1.0) * norm, (1.0 - k / q + k * k) * norm)
+    b = (norm, -2.0 * norm, norm) if highpass else (k * k * norm, 2.0 * k * k * norm, k * k * norm)
+    return b, a
+
+
+# The scoring band's band-pass (tremor_imu::filter::BandPass, 6-16 Hz): a 4th-order
+# Butterworth high-pass (Q = 1 / (2 cos(k pi / 8)), k = 1, 3) then a 2nd-order low-pass.
+BAND = [
+    biquad(6.0, 1.0 / (2.0 * np.cos(np.pi / 8.0)), True),
+    biquad(6.0, 1.0 / (2.0 * np.cos(3.0 * np.pi / 8.0)), True),
+    biquad(16.0, 1.0 / np.sqrt(2.0), False),
+]
+
+
+def band_pass(x):
+    """`x` through BAND from zero state (transposed direct form II, as the Rust sections)."""
+    y = np.array(x, float)
+    for (b0, b1, b2), (a1, a2) in BAND:
+        s0 = s1 = 0.0
+        out = np.empty_like(y)
+        for i, v in enumerate(y):
+            o = b0 * v + s0
+            s0 = b1 * v - a1 * o + s1
+            s1 = b2 * v - a2 * o
+            out[i] = o
+        y = out
+    return y
+
+
+def zero_phase(x):
+    """`x` through BAND forward and backward."""
+    return band_pass(band_pass(x)[::-1])[::-1]
 
 
 def causal_bound(u, x):
-    """The least-squares FIR from u(k - i), i < TAPS, to x(k + AHEAD) on the first half;
-    returns the prediction error of the second half."""
-    x = band_limited(x)
+    """The least-squares FIR from u(k - i), i < TAPS, to x(k + AHEAD), fitted on the first
+    half on the zero-phase band-limited pair; returns the prediction error x - F u of the
+    second half on the unfiltered records."""
+    bu, bx = zero_phase(u), zero_phase(x)
     n = len(u)
     half = n // 2
     rows = np.arange(TAPS - 1, half - AHEAD)
-    a = np.stack([u[rows - i] for i in range(TAPS)], axis=1)
-    w, *_ = np.linalg.lstsq(a, x[rows + AHEAD], rcond=None)
+    a = np.stack([bu[rows - i] for i in range(TAPS)], axis=1)
+    w, *_ = np.linalg.lstsq(a, bx[rows + AHEAD], rcond=None)
     k = np.arange(half, n) - AHEAD
     b = np.stack([u[k - i] for i in range(TAPS)], axis=1)
     return x[half:] - b @ w
