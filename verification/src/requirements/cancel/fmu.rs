@@ -184,8 +184,8 @@ struct Case {
 }
 
 /// The FMU cases: R-CANCEL's tonal scenario and R-CANCEL-REPLAY's recording with every preset;
-/// the safety scenarios of R-CANCEL-SAFE's FMU part ([`safe::fmu_scenarios`]) with the paper
-/// sensor; R-CANCEL's ensemble members of `cfg.cancel_ensemble_fmu_families`
+/// the safety scenarios of R-CANCEL-SAFE's FMU part ([`safe::fmu_scenarios`]) with every preset,
+/// FMPy on the paper sensor's; R-CANCEL's ensemble members of `cfg.cancel_ensemble_fmu_families`
 /// ([`ensemble::fmu_members`]) with every preset, FMPy on those of [`ensemble::FMPY_FAMILY`]
 /// only.
 fn cases(cfg: &RunConfig) -> Vec<Case> {
@@ -194,11 +194,13 @@ fn cases(cfg: &RunConfig) -> Vec<Case> {
     for kind in [Kind::Tonal, Kind::Replay] {
         v.extend(Sensor::ALL.iter().map(|&s| case(s, kind, true)));
     }
-    v.extend(
-        safe::fmu_scenarios()
-            .into_iter()
-            .map(|(k, m)| case(Sensor::Paper, Kind::Safe(k, m), true)),
-    );
+    for s in Sensor::ALL {
+        v.extend(
+            safe::fmu_scenarios()
+                .into_iter()
+                .map(|(k, m)| case(s, Kind::Safe(k, m), s == Sensor::Paper)),
+        );
+    }
     let ens = ensemble::ensemble(cfg.cancel_ensemble_seeds);
     for s in Sensor::ALL {
         for i in ensemble::fmu_members(cfg.cancel_ensemble_seeds, &cfg.cancel_ensemble_fmu_families) {
