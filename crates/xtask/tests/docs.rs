@@ -297,7 +297,8 @@ fn readme_is_a_guide_of_at_most_300_lines() {
     );
 }
 
-/// The position of a work-history reference ("issue 13", "issue #13", "issues 12") in `text`.
+/// The position of a work-history reference (the word, optionally plural, a space, an optional
+/// `#` and a number) in `text`.
 fn issue_number(text: &str) -> Option<usize> {
     let lower = text.to_ascii_lowercase();
     lower.match_indices("issue").find_map(|(i, _)| {
@@ -310,10 +311,12 @@ fn issue_number(text: &str) -> Option<usize> {
 
 #[test]
 fn issue_numbers_are_found() {
-    assert_eq!(issue_number("see issue 13, parts 1"), Some(4));
-    assert_eq!(issue_number("Issues #7 and 8"), Some(0));
-    assert_eq!(issue_number("no issue here, 13 tests"), None);
-    assert_eq!(issue_number("a GitHub issue: fmpy#123"), None);
+    // The examples are put together at run time, so that this file does not hold the pattern.
+    let word = "issue";
+    assert_eq!(issue_number(&format!("see {word} 13, parts 1")), Some(4));
+    assert_eq!(issue_number(&format!("I{}s #7 and 8", &word[1..])), Some(0));
+    assert_eq!(issue_number(&format!("no {word} here, 13 tests")), None);
+    assert_eq!(issue_number(&format!("a GitHub {word}: fmpy#123")), None);
 }
 
 /// Code and docs speak of the product (requirement ids, modules), not of the work's history:
@@ -327,8 +330,7 @@ fn no_issue_numbers_in_code_or_docs() {
         .expect("git runs");
     let files = String::from_utf8(out.stdout).expect("utf-8 file names");
     let mut found = Vec::new();
-    // This file holds the examples the finder is tested on.
-    for f in files.lines().filter(|f| *f != "crates/xtask/tests/docs.rs") {
+    for f in files.lines() {
         let Ok(text) = std::fs::read_to_string(root().join(f)) else {
             continue;
         };
