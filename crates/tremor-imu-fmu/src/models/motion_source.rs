@@ -79,13 +79,7 @@ struct Vrs {
     tip_distance: usize,
     highpass: usize,
     lowpass: usize,
-    acceleration: [usize; 3],
-    attitude: [usize; 4],
-    angular_velocity: [usize; 3],
-    angular_acceleration: [usize; 3],
-    tip_displacement: [usize; 3],
-    tremor_tip_displacement: [usize; 3],
-    tip_tremor: [usize; 3],
+    out: Outputs,
     extra: ExtraVrs,
 }
 
@@ -203,15 +197,7 @@ fn new() -> (Vec<Variable>, MotionSource) {
         "Low-pass corner of the tremor band-pass applied to the true tip displacement (set it to \
          the estimator's estimator.band_pass.lowpass)",
     );
-    let Outputs {
-        acceleration,
-        attitude,
-        angular_velocity,
-        angular_acceleration,
-        tip_displacement,
-        tremor_tip_displacement,
-        tip_tremor,
-    } = outputs(&mut b);
+    let out = outputs(&mut b);
     let vrs = Vrs {
         sample_period,
         scenario,
@@ -227,13 +213,7 @@ fn new() -> (Vec<Variable>, MotionSource) {
         tip_distance,
         highpass,
         lowpass,
-        acceleration,
-        attitude,
-        angular_velocity,
-        angular_acceleration,
-        tip_displacement,
-        tremor_tip_displacement,
-        tip_tremor,
+        out,
         extra: extra::declare(&mut b),
     };
     (
@@ -247,6 +227,7 @@ fn new() -> (Vec<Variable>, MotionSource) {
 }
 
 /// The value references of the motion outputs.
+#[derive(Clone, Copy, Debug)]
 struct Outputs {
     acceleration: [usize; 3],
     attitude: [usize; 4],
@@ -481,7 +462,7 @@ impl MotionSource {
         tremor: &Vector3<f64>,
         tip_tremor: &Vector3<f64>,
     ) {
-        let o = &self.vrs;
+        let o = &self.vrs.out;
         set_vec3(v, &o.acceleration, &s.acceleration_w_mps2);
         let q = s.attitude_wb;
         for (vr, x) in o.attitude.iter().zip([q.w, q.i, q.j, q.k]) {

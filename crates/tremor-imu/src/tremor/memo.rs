@@ -27,10 +27,13 @@ impl<T: Clone> Memo<T> {
         }
         let v = make();
         let mut kept = lock();
-        if kept.len() >= ENTRIES {
-            kept.remove(0);
+        // Another thread may have made the same value meanwhile: keep one entry per key.
+        if !kept.iter().any(|(k, _)| *k == key) {
+            if kept.len() >= ENTRIES {
+                kept.remove(0);
+            }
+            kept.push((key, v.clone()));
         }
-        kept.push((key, v.clone()));
         v
     }
 
